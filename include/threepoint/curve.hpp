@@ -1,0 +1,169 @@
+// The evaluated curve: knots plus Hermite segments. Built by a generator (spline.hpp), evaluated
+// in Horner form; knows nothing about how its tangents were chosen except for the bounds.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+#include "bounds.hpp"
+#include "segment.hpp"
+#include "status.hpp"
+#include "tangent_rules.hpp"
+
+namespace threepoint {
+
+template <class T, int N>
+class curve {
+ public:
+  using scalar = T;
+  static constexpr int dim = N;
+  using point_type = point<T, N>;
+  using segment_type = hermite_segment<T, N>;
+
+  struct location {
+    std::size_t segment = 0;
+    T w = 0;
+  };
+
+  curve() = default;
+  // For generators: knots (n values), segments (n - 1), per-segment loop guarantee, tangent rule.
+  curve(std::vector<T> knots, std::vector<segment_type> segments, std::vector<unsigned char> loop_free,
+        tangent_rule rule)
+      : knots_(std::move(knots)), segments_(std::move(segments)), loop_free_(std::move(loop_free)), rule_(rule) {
+    // the last segment that is not skipped, where t = k_{n-1} belongs (docs/math.md, "Evaluation")
+    last_ = segments_.empty() ? 0 : segments_.size() - 1;
+    while (last_ > 0 && segments_[last_].skipped()) --last_;
+  }
+
+  std::size_t size() const noexcept { return segments_.size(); }  // number of segments
+  std::size_t point_count() const noexcept { return knots_.size(); }
+  const std::vector<T>& knots() const noexcept { return knots_; }
+  const std::vector<segment_type>& segments() const noexcept { return segments_; }
+  const segment_type& segment(std::size_t r) const { return segments_.at(r); }
+  tangent_rule rule() const noexcept { return rule_; }
+  T domain_begin() const noexcept { return knots_.empty() ? T(0) : knots_.front(); }
+  T domain_end() const noexcept { return knots_.empty() ? T(0) : knots_.back(); }
+  bool in_domain(T t) const noexcept { return t >= domain_begin() && t <= domain_end(); }
+
+  // Segment r with k_r <= t < k_{r+1} and h_r > 0 (right-continuous); the domain end belongs to
+  // the last segment that is not skipped. O(log n). t outside the domain maps to the end segments
+  // (local w outside [0, 1]).
+  location locate(T t) const noexcept {
+    location loc;
+    if (segments_.empty()) return loc;
+    const auto it = std::upper_bound(knots_.begin(), knots_.end(), t);
+    std::size_t r = it == knots_.begin() ? 0 : static_cast<std::size_t>(it - knots_.begin()) - 1;
+    if (r > last_) r = last_;
+    while (r > 0 && segments_[r].skipped()) --r;  // only before the first segment with h > 0
+    loc.segment = r;
+    loc.w = segments_[r].skipped() ? T(0) : segments_[r].local(t);
+    return loc;
+  }
+
+  // Unchecked: the caller guarantees t in the domain; outside it the end polynomials extrapolate.
+  point_type evaluate_unchecked(T t, int derivative = 0) const noexcept {
+    const location loc = locate(t);
+    return segments_[loc.segment].derivative_at(loc.w, derivative);
+  }
+  kinematics<T, N> kinematics_unchecked(T t) const noexcept {
+    const location loc = locate(t);
+    return segments_[loc.segment].kinematics_at(loc.w);
+  }
+  // Clamped: t is clamped into the domain (a NaN t gives the domain start).
+  point_type evaluate_clamped(T t, int derivative = 0) const noexcept {
+    return evaluate_unchecked(clamp(t), derivative);
+  }
+  // Checked, for the real-time path: no exception, a status.
+  status try_evaluate(T t, int derivative, point_type& out) const noexcept {
+    if (segments_.empty()) return status::too_few_points;
+    if (!std::isfinite(t) || !in_domain(t)) return status::out_of_domain;
+    if (derivative < 0 || derivative > 2) return status::bad_parameter;
+    out = evaluate_unchecked(t, derivative);
+    return status::ok;
+  }
+  status try_kinematics(T t, kinematics<T, N>& out) const noexcept {
+    if (segments_.empty()) return status::too_few_points;
+    if (!std::isfinite(t) || !in_domain(t)) return status::out_of_domain;
+    out = kinematics_unchecked(t);
+    return status::ok;
+  }
+  // Checked, throwing std::domain_error (for code that is not real-time).
+  point_type evaluate(T t, int derivative = 0) const {
+    point_type out{};
+    const status s = try_evaluate(t, derivative, out);
+    if (s == status::out_of_domain)
+      throw std::domain_error("threepoint: parameter t is outside the curve's domain [k_0, k_{n-1}]");
+    if (s == status::bad_parameter) throw std::domain_error("threepoint: derivative must be 0, 1 or 2");
+    if (s != status::ok) throw std::domain_error("threepoint: the curve is empty");
+    return out;
+  }
+  point_type operator()(T t) const { return evaluate(t); }
+
+  // Number of points sample() writes: per_segment per segment plus the final point.
+  std::size_t sample_count(std::size_t per_segment) const noexcept {
+    return segments_.empty() ? 0 : segments_.size() * per_segment + 1;
+  }
+
+  // The Table 1 workload: per segment the points at w = i / per_segment, i = 0 .. per_segment-1,
+  // then the end point; written row-major (point after point, N values each) into out, which must
+  // hold sample_count(per_segment) * N values. derivative 0, 1 or 2. No allocation.
+  status sample(std::size_t per_segment, T* out, std::size_t out_size, int derivative = 0) const noexcept {
+    if (segments_.empty()) return status::too_few_points;
+    if (per_segment == 0 || derivative < 0 || derivative > 2) return status::bad_parameter;
+    if (out == nullptr || out_size < sample_count(per_segment) * std::size_t(N)) return status::size_mismatch;
+    const T step = T(1) / static_cast<T>(per_segment);
+    for (std::size_t r = 0; r < segments_.size(); ++r)
+      sample_segment(segments_[r], per_segment, step, derivative, out + r * per_segment * N);
+    const point_type last = segments_[last_].derivative_at(segments_[last_].skipped() ? T(0) : T(1), derivative);
+    T* tail = out + segments_.size() * per_segment * N;
+    for (int i = 0; i < N; ++i) tail[i] = last.v[i];
+    return status::ok;
+  }
+
+  // Per segment, exact (docs/math.md sect. 2): the closed form at w = 1/3 for TPS (eq. 4, 10),
+  // the exact maximum for CR.
+  chord_deviation<T> max_chord_deviation(std::size_t r) const {
+    const segment_type& s = segments_.at(r);
+    return rule_ == tangent_rule::three_point ? three_point_chord_deviation(s) : threepoint::max_chord_deviation(s);
+  }
+  // Whether a proof rules out a loop inside segment r (docs/math.md sect. 3).
+  bool loop_free(std::size_t r) const { return loop_free_.at(r) != 0; }
+
+ private:
+  T clamp(T t) const noexcept {
+    if (!(t > domain_begin())) return domain_begin();
+    if (t > domain_end()) return domain_end();
+    return t;
+  }
+
+  // Horner over the samples of one segment; the loop over i has no dependence between
+  // iterations, so the compiler vectorises it.
+  static void sample_segment(const segment_type& s, std::size_t count, T step, int derivative, T* out) noexcept {
+    T k0[N], k1[N], k2[N], k3[N];
+    const T ih = s.inv_h, ih2 = s.inv_h * s.inv_h;
+    for (int j = 0; j < N; ++j) {
+      if (derivative == 0) {
+        k0[j] = s.c[0].v[j]; k1[j] = s.c[1].v[j]; k2[j] = s.c[2].v[j]; k3[j] = s.c[3].v[j];
+      } else if (derivative == 1) {
+        k0[j] = s.c[1].v[j] * ih; k1[j] = T(2) * s.c[2].v[j] * ih; k2[j] = T(3) * s.c[3].v[j] * ih; k3[j] = 0;
+      } else {
+        k0[j] = T(2) * s.c[2].v[j] * ih2; k1[j] = T(6) * s.c[3].v[j] * ih2; k2[j] = 0; k3[j] = 0;
+      }
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      const T w = static_cast<T>(i) * step;
+      for (int j = 0; j < N; ++j) out[i * N + j] = k0[j] + w * (k1[j] + w * (k2[j] + w * k3[j]));
+    }
+  }
+
+  std::vector<T> knots_;
+  std::vector<segment_type> segments_;
+  std::vector<unsigned char> loop_free_;
+  tangent_rule rule_ = tangent_rule::three_point;
+  std::size_t last_ = 0;
+};
+
+}  // namespace threepoint

@@ -1,0 +1,56 @@
+// Knot rules: the parameter length h_j of each segment (docs/math.md, "Knot rules").
+#pragma once
+
+#include <cmath>
+
+#include "point.hpp"
+#include "status.hpp"
+
+namespace threepoint {
+
+enum class knot_rule {
+  uniform,  // h = 1: paper sect. 2, eq. (1)-(3)
+  power,    // h = |D|^beta: paper eq. (7) (beta 0.5 centripetal, 1 chordal)
+  times,    // h = t_{j+1} - t_j: ERRATA D
+};
+
+inline constexpr const char* to_string(knot_rule k) noexcept {
+  switch (k) {
+    case knot_rule::uniform: return "uniform";
+    case knot_rule::power: return "power";
+    case knot_rule::times: return "times";
+  }
+  return "unknown";
+}
+
+// s_j = ||D_{j+1,j}||^beta (eq. 7). Returns bad_parameter when the interval overflows, or
+// underflows to zero although the points differ (a curve would then jump); h == 0 for coincident
+// points with beta > 0 means "skipped segment" (docs/math.md, ERRATA E).
+template <class T, int N>
+inline status power_interval(const point<T, N>& d, T beta, T& h) noexcept {
+  const T len = norm(d);
+  if (beta == T(0)) {
+    h = T(1);  // beta = 0: the uniform parameterisation (paper sect. 3)
+  } else if (beta == T(1)) {
+    h = len;
+  } else if (beta == T(0.5)) {
+    h = std::sqrt(len);
+  } else {
+    h = std::pow(len, beta);
+  }
+  if (!std::isfinite(h)) return status::bad_parameter;
+  if (!(h > 0) && len > 0) return status::bad_parameter;
+  return status::ok;
+}
+
+// h_j = t_{j+1} - t_j (ERRATA D). Times must be finite and increase strictly.
+template <class T>
+inline status time_interval(T t0, T t1, T& h) noexcept {
+  if (!std::isfinite(t0) || !std::isfinite(t1)) return status::not_finite;
+  h = t1 - t0;
+  if (!(h > 0)) return status::not_increasing;
+  if (!std::isfinite(h)) return status::bad_parameter;
+  return status::ok;
+}
+
+}  // namespace threepoint

@@ -1,0 +1,151 @@
+// The fixed-size point type used inside the library, and the concept for a user's own vector type.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+namespace threepoint {
+
+// Scalar must be float, double or long double; an integer scalar is a compile error.
+template <class T>
+inline constexpr bool is_scalar_v = std::is_floating_point_v<T>;
+
+// A point (or vector) of N coordinates. Aggregate, trivially copyable, no allocation.
+template <class T, int N>
+struct point {
+  static_assert(is_scalar_v<T>, "threepoint: the scalar type must be float, double or long double");
+  static_assert(N >= 1, "threepoint: the dimension must be at least 1");
+  using scalar = T;
+  static constexpr int dim = N;
+
+  T v[N];
+
+  constexpr T& operator[](int i) noexcept { return v[i]; }
+  constexpr const T& operator[](int i) const noexcept { return v[i]; }
+
+  static constexpr point zero() noexcept {
+    point p{};
+    return p;
+  }
+};
+
+template <class T, int N>
+constexpr point<T, N> operator+(const point<T, N>& a, const point<T, N>& b) noexcept {
+  point<T, N> r{};
+  for (int i = 0; i < N; ++i) r.v[i] = a.v[i] + b.v[i];
+  return r;
+}
+template <class T, int N>
+constexpr point<T, N> operator-(const point<T, N>& a, const point<T, N>& b) noexcept {
+  point<T, N> r{};
+  for (int i = 0; i < N; ++i) r.v[i] = a.v[i] - b.v[i];
+  return r;
+}
+template <class T, int N>
+constexpr point<T, N> operator*(T s, const point<T, N>& a) noexcept {
+  point<T, N> r{};
+  for (int i = 0; i < N; ++i) r.v[i] = s * a.v[i];
+  return r;
+}
+template <class T, int N>
+constexpr bool operator==(const point<T, N>& a, const point<T, N>& b) noexcept {
+  for (int i = 0; i < N; ++i)
+    if (!(a.v[i] == b.v[i])) return false;
+  return true;
+}
+template <class T, int N>
+constexpr bool operator!=(const point<T, N>& a, const point<T, N>& b) noexcept {
+  return !(a == b);
+}
+
+template <class T, int N>
+constexpr T dot(const point<T, N>& a, const point<T, N>& b) noexcept {
+  T s = 0;
+  for (int i = 0; i < N; ++i) s += a.v[i] * b.v[i];
+  return s;
+}
+
+template <class T, int N>
+inline bool all_finite(const point<T, N>& a) noexcept {
+  for (int i = 0; i < N; ++i)
+    if (!std::isfinite(a.v[i])) return false;
+  return true;
+}
+
+template <class T, int N>
+constexpr T max_abs(const point<T, N>& a) noexcept {
+  T m = 0;
+  for (int i = 0; i < N; ++i) {
+    const T x = a.v[i] < 0 ? -a.v[i] : a.v[i];
+    if (x > m) m = x;
+  }
+  return m;
+}
+
+// Euclidean length, scaled by the largest coordinate so that neither tiny nor huge
+// coordinates underflow or overflow in the squares.
+template <class T, int N>
+inline T norm(const point<T, N>& a) noexcept {
+  const T m = max_abs(a);
+  if (!(m > 0) || !std::isfinite(m)) return m;
+  T s = 0;
+  for (int i = 0; i < N; ++i) {
+    const T x = a.v[i] / m;
+    s += x * x;
+  }
+  return m * std::sqrt(s);
+}
+
+// ---------------------------------------------------------------------------------------------
+// User vector types.
+//
+// A type V takes part once `threepoint::vector_traits<V>` is specialised with
+//   using scalar = <float or double>;
+//   static constexpr int dim = <N>;
+//   static scalar get(const V& v, int i);      // coordinate i, 0 <= i < dim
+//   static V make(const point<scalar, dim>& p); // build a V from coordinates
+// Specialisations ship for std::array<T, N> and point<T, N>; `threepoint/adapt/eigen.hpp` and
+// `threepoint/adapt/glm.hpp` add Eigen fixed-size column vectors and glm::vec.
+template <class V, class = void>
+struct vector_traits;  // not defined: a type without a specialisation is a compile error
+
+template <class T, int N>
+struct vector_traits<point<T, N>> {
+  using scalar = T;
+  static constexpr int dim = N;
+  static T get(const point<T, N>& v, int i) noexcept { return v.v[i]; }
+  static point<T, N> make(const point<T, N>& p) noexcept { return p; }
+};
+
+template <class T, std::size_t N>
+struct vector_traits<std::array<T, N>> {
+  using scalar = T;
+  static constexpr int dim = static_cast<int>(N);
+  static T get(const std::array<T, N>& v, int i) noexcept { return v[static_cast<std::size_t>(i)]; }
+  static std::array<T, N> make(const point<T, static_cast<int>(N)>& p) noexcept {
+    std::array<T, N> a{};
+    for (std::size_t i = 0; i < N; ++i) a[i] = p.v[i];
+    return a;
+  }
+};
+
+template <class V>
+using scalar_of = typename vector_traits<V>::scalar;
+template <class V>
+inline constexpr int dim_of = vector_traits<V>::dim;
+
+// point <-> user type
+template <class V>
+point<scalar_of<V>, dim_of<V>> to_point(const V& v) noexcept {
+  point<scalar_of<V>, dim_of<V>> p{};
+  for (int i = 0; i < dim_of<V>; ++i) p.v[i] = vector_traits<V>::get(v, i);
+  return p;
+}
+template <class V>
+V from_point(const point<scalar_of<V>, dim_of<V>>& p) noexcept {
+  return vector_traits<V>::make(p);
+}
+
+}  // namespace threepoint

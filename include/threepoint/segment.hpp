@@ -1,0 +1,101 @@
+// One cubic Hermite segment: the common form of every method in the paper (docs/math.md, sect. 1).
+#pragma once
+
+#include "point.hpp"
+
+namespace threepoint {
+
+// Position, first and second derivative at one parameter value.
+template <class T, int N>
+struct kinematics {
+  point<T, N> position;
+  point<T, N> velocity;      // dF/dparameter
+  point<T, N> acceleration;  // d2F/dparameter2
+};
+
+// Segment r of a curve, on [t0, t0 + h] with local w = (t - t0) / h in [0, 1].
+// Stored as Horner coefficients in w: F(w) = c[0] + w (c[1] + w (c[2] + w c[3])).
+// A segment with h == 0 is skipped (docs/math.md, "zero-length segments"): it is the constant c[0].
+template <class T, int N>
+struct hermite_segment {
+  T t0 = 0;
+  T h = 0;
+  T inv_h = 0;  // 1/h, or 0 for a skipped segment
+  point<T, N> c[4] = {};
+
+  // The cubic Hermite through p0 (tangent m0) and p1 (tangent m1), tangents per unit of the curve
+  // parameter: c = p0, h m0, 3D - 2h m0 - h m1, -2D + h m0 + h m1 with D = p1 - p0.
+  // For TPS this is eq. (2) with m0 = alpha D_{r,r-1}, m1 = alpha D_{r+1,r} (ERRATA C); for the
+  // recursive forms it is appendix 7.2.1 / 7.3.1 (ERRATA A3, A5) written in w = v / s_r.
+  static hermite_segment make(T t0, T h, const point<T, N>& p0, const point<T, N>& p1,
+                              const point<T, N>& m0, const point<T, N>& m1) noexcept {
+    hermite_segment s;
+    s.t0 = t0;
+    s.h = h;
+    if (!(h > 0)) {  // skipped: the constant p0
+      s.c[0] = p0;
+      return s;
+    }
+    s.inv_h = T(1) / h;
+    const point<T, N> d = p1 - p0;
+    const point<T, N> a = h * m0;
+    const point<T, N> b = h * m1;
+    s.c[0] = p0;
+    s.c[1] = a;
+    for (int i = 0; i < N; ++i) {
+      s.c[2].v[i] = T(3) * d.v[i] - T(2) * a.v[i] - b.v[i];
+      s.c[3].v[i] = T(-2) * d.v[i] + a.v[i] + b.v[i];
+    }
+    return s;
+  }
+
+  bool skipped() const noexcept { return !(h > 0); }
+  T t1() const noexcept { return t0 + h; }
+  T local(T t) const noexcept { return (t - t0) * inv_h; }
+
+  // Values at local w; derivatives are per unit of the curve parameter (chain rule dw/dt = 1/h).
+  point<T, N> position_at(T w) const noexcept {
+    point<T, N> p{};
+    for (int i = 0; i < N; ++i)
+      p.v[i] = c[0].v[i] + w * (c[1].v[i] + w * (c[2].v[i] + w * c[3].v[i]));
+    return p;
+  }
+  point<T, N> velocity_at(T w) const noexcept {
+    point<T, N> p{};
+    for (int i = 0; i < N; ++i)
+      p.v[i] = (c[1].v[i] + w * (T(2) * c[2].v[i] + w * (T(3) * c[3].v[i]))) * inv_h;
+    return p;
+  }
+  point<T, N> acceleration_at(T w) const noexcept {
+    point<T, N> p{};
+    const T s = inv_h * inv_h;
+    for (int i = 0; i < N; ++i) p.v[i] = (T(2) * c[2].v[i] + T(6) * w * c[3].v[i]) * s;
+    return p;
+  }
+  // derivative 0, 1 or 2 (anything else gives zero: every higher derivative but the third is 0)
+  point<T, N> derivative_at(T w, int order) const noexcept {
+    switch (order) {
+      case 0: return position_at(w);
+      case 1: return velocity_at(w);
+      case 2: return acceleration_at(w);
+      default: return point<T, N>::zero();
+    }
+  }
+  kinematics<T, N> kinematics_at(T w) const noexcept {
+    return {position_at(w), velocity_at(w), acceleration_at(w)};
+  }
+
+  // The Hermite data back from the coefficients.
+  point<T, N> start() const noexcept { return c[0]; }
+  point<T, N> end() const noexcept { return c[0] + c[1] + c[2] + c[3]; }
+  point<T, N> chord() const noexcept { return c[1] + c[2] + c[3]; }
+  // h m0 and h m1: the tangents scaled to the local parameter w
+  point<T, N> start_tangent_w() const noexcept { return c[1]; }
+  point<T, N> end_tangent_w() const noexcept {
+    point<T, N> p{};
+    for (int i = 0; i < N; ++i) p.v[i] = c[1].v[i] + T(2) * c[2].v[i] + T(3) * c[3].v[i];
+    return p;
+  }
+};
+
+}  // namespace threepoint

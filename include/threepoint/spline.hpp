@@ -1,0 +1,187 @@
+// Generators: control points plus a tangent rule, a knot rule and end conditions become a curve.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "curve.hpp"
+#include "knot_rules.hpp"
+#include "tangent_rules.hpp"
+
+namespace threepoint {
+
+// The knot rule with its values: one alpha (uniform) or beta (power) for all segments or one per
+// segment (n - 1 values), or one time per point.
+template <class T>
+struct parameterization {
+  knot_rule rule = knot_rule::uniform;
+  std::vector<T> values{T(1)};
+
+  static parameterization uniform(T alpha) { return {knot_rule::uniform, {alpha}}; }
+  static parameterization uniform(std::vector<T> alphas) { return {knot_rule::uniform, std::move(alphas)}; }
+  static parameterization power(T beta) { return {knot_rule::power, {beta}}; }
+  static parameterization power(std::vector<T> betas) { return {knot_rule::power, std::move(betas)}; }
+  static parameterization centripetal() { return power(T(0.5)); }
+  static parameterization chordal() { return power(T(1)); }
+  static parameterization timestamps(std::vector<T> times) { return {knot_rule::times, std::move(times)}; }
+};
+
+// The generator: everything that defines a curve. build() validates and evaluates it.
+template <class T, int N>
+struct spline {
+  static_assert(is_scalar_v<T>, "threepoint: the scalar type must be float, double or long double");
+  using point_type = point<T, N>;
+
+  std::vector<point_type> points;
+  tangent_rule rule = tangent_rule::three_point;
+  parameterization<T> param = parameterization<T>::uniform(T(1));
+  end_condition<T, N> start = end_condition<T, N>::extend();
+  end_condition<T, N> end = end_condition<T, N>::extend();  // used by Catmull-Rom only
+
+  // Throws invalid_input naming the problem.
+  curve<T, N> build() const {
+    validate();
+    const std::size_t n = points.size();
+    const std::size_t m = n - 1;  // segments
+    std::vector<T> h(m), knots(n);
+    std::vector<chord_quotient<T, N>> quot(m);
+    knots[0] = param.rule == knot_rule::times ? param.values[0] : T(0);
+    for (std::size_t j = 0; j < m; ++j) {
+      const point_type d = points[j + 1] - points[j];
+      if (param.rule == knot_rule::uniform) {
+        h[j] = T(1);
+      } else if (param.rule == knot_rule::power) {
+        if (power_interval(d, value(j), h[j]) != status::ok)
+          fail(status::bad_parameter, "the knot interval |P[" + std::to_string(j + 1) + "] - P[" + std::to_string(j) +
+                                          "]|^beta overflows or underflows; scale the points");
+      } else {
+        h[j] = param.values[j + 1] - param.values[j];  // validated: > 0 and finite
+      }
+      // eq. (8) as corrected by ERRATA A1: cumulative knots; times are the knots themselves
+      knots[j + 1] = param.rule == knot_rule::times ? param.values[j + 1] : knots[j] + h[j];
+      quot[j] = make_quotient(d, h[j]);
+    }
+    // Tangent per knot, looking through skipped segments (docs/math.md, "zero-length segments").
+    std::vector<point_type> tangent(n);
+    {
+      std::vector<chord_quotient<T, N>> next_of(n);  // nearest present quotient at index >= j
+      chord_quotient<T, N> nx;
+      for (std::size_t j = n; j-- > 0;) {
+        if (j < m && quot[j].present) nx = quot[j];
+        next_of[j] = nx;
+      }
+      chord_quotient<T, N> pv;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j > 0 && quot[j - 1].present) pv = quot[j - 1];
+        tangent[j] = knot_tangent(rule, pv, next_of[j], scale(j == 0 ? 0 : j - 1), start, end);
+      }
+    }
+    std::vector<hermite_segment<T, N>> segs(m);
+    std::vector<unsigned char> loop_free(m);
+    for (std::size_t j = 0; j < m; ++j) {
+      segs[j] = hermite_segment<T, N>::make(knots[j], h[j], points[j], points[j + 1], tangent[j], tangent[j + 1]);
+      for (int k = 0; k < 4; ++k)
+        if (!all_finite(segs[j].c[k]))
+          fail(status::bad_parameter, "segment " + std::to_string(j) + " overflows; scale the points");
+      loop_free[j] = guarantees_no_loop(j, h) ? 1 : 0;
+    }
+    return curve<T, N>(std::move(knots), std::move(segs), std::move(loop_free), rule);
+  }
+
+ private:
+  [[noreturn]] static void fail(status s, const std::string& what) {
+    throw invalid_input(s, "threepoint: " + what);
+  }
+
+  T value(std::size_t j) const { return param.values.size() == 1 ? param.values[0] : param.values[j]; }
+  T scale(std::size_t j) const {
+    return param.rule == knot_rule::uniform ? uniform_scale(rule, value(j)) : T(1);
+  }
+
+  // docs/math.md sect. 3.
+  bool guarantees_no_loop(std::size_t j, const std::vector<T>& h) const {
+    if (!(h[j] > 0)) return true;  // a skipped segment is a point
+    if (rule == tangent_rule::three_point) {
+      // ERRATA B2 (uniform, lambda = alpha of the segment's own chord), B3 / D (lambda = 1)
+      if (param.rule != knot_rule::uniform) return true;
+      const T lambda = value(j);
+      return lambda >= 0 && lambda < 4;
+    }
+    // CR: centripetal only (Yuksel, Schaefer & Keyser 2011), ends extended
+    if (param.rule != knot_rule::power) return false;
+    const std::size_t m = h.size();
+    const std::size_t lo = j == 0 ? 0 : j - 1, hi = j + 1 < m ? j + 1 : j;
+    for (std::size_t i = lo; i <= hi; ++i)
+      if (value(i) != T(0.5)) return false;
+    if (j == 0 && start.kind != end_kind::extend) return false;
+    if (j + 1 == m && end.kind != end_kind::extend) return false;
+    return true;
+  }
+
+  void validate() const {
+    const std::size_t n = points.size();
+    if (n < 2) fail(status::too_few_points, "points: need at least 2 control points, got " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i)
+      if (!all_finite(points[i])) fail(status::not_finite, "points: P[" + std::to_string(i) + "] is not finite");
+    const std::size_t nv = param.values.size();
+    const char* name = param.rule == knot_rule::uniform ? "alpha" : param.rule == knot_rule::power ? "beta" : "times";
+    if (param.rule == knot_rule::times) {
+      if (nv != n)
+        fail(status::size_mismatch, "times: need one time per point (" + std::to_string(n) + "), got " + std::to_string(nv));
+    } else if (nv != 1 && nv != n - 1) {
+      fail(status::size_mismatch, std::string(name) + ": need 1 value or one per segment (" + std::to_string(n - 1) +
+                                      "), got " + std::to_string(nv));
+    }
+    for (std::size_t i = 0; i < nv; ++i) {
+      const T x = param.values[i];
+      if (!std::isfinite(x)) fail(status::not_finite, std::string(name) + "[" + std::to_string(i) + "] is not finite");
+      if (param.rule == knot_rule::power && x < 0)
+        fail(status::bad_parameter, "beta[" + std::to_string(i) + "] must be >= 0, got " + std::to_string(x));
+      if (param.rule == knot_rule::times && i > 0 && !(x > param.values[i - 1]))
+        fail(status::not_increasing, "times: must increase strictly, but times[" + std::to_string(i) +
+                                         "] <= times[" + std::to_string(i - 1) + "]");
+    }
+    if (param.rule == knot_rule::times)
+      for (std::size_t i = 0; i + 1 < nv; ++i)
+        if (!std::isfinite(param.values[i + 1] - param.values[i]))
+          fail(status::bad_parameter, "times: the interval after times[" + std::to_string(i) + "] overflows");
+    if (start.kind == end_kind::tangent && !all_finite(start.tangent))
+      fail(status::not_finite, "start tangent is not finite");
+    if (end.kind == end_kind::tangent && !all_finite(end.tangent))
+      fail(status::not_finite, "end tangent is not finite");
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Convenience: build directly from points of any type with vector_traits.
+
+template <class V, class T = scalar_of<V>, int N = dim_of<V>>
+curve<T, N> three_point_spline(const std::vector<V>& pts, const parameterization<T>& param,
+                               const end_condition<T, N>& start = end_condition<T, N>::extend()) {
+  spline<T, N> g;
+  g.points.reserve(pts.size());
+  for (const V& p : pts) g.points.push_back(to_point(p));
+  g.rule = tangent_rule::three_point;
+  g.param = param;
+  g.start = start;
+  return g.build();
+}
+
+template <class V, class T = scalar_of<V>, int N = dim_of<V>>
+curve<T, N> catmull_rom_spline(const std::vector<V>& pts, const parameterization<T>& param,
+                               const end_condition<T, N>& start = end_condition<T, N>::extend(),
+                               const end_condition<T, N>& end = end_condition<T, N>::extend()) {
+  spline<T, N> g;
+  g.points.reserve(pts.size());
+  for (const V& p : pts) g.points.push_back(to_point(p));
+  g.rule = tangent_rule::catmull_rom;
+  g.param = param;
+  g.start = start;
+  g.end = end;
+  return g.build();
+}
+
+}  // namespace threepoint

@@ -1,0 +1,55 @@
+find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 QUIET NO_MODULE)
+find_package(Threads REQUIRED)
+
+set(THREEPOINT_TEST_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+if(THREEPOINT_SANITIZE)
+  set(THREEPOINT_SAN -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+endif()
+
+function(threepoint_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE threepoint::threepoint GTest::gtest nlohmann_json::nlohmann_json Threads::Threads)
+  target_compile_options(${name} PRIVATE ${THREEPOINT_TEST_FLAGS} ${THREEPOINT_SAN})
+  target_link_options(${name} PRIVATE ${THREEPOINT_SAN})
+  target_compile_definitions(${name} PRIVATE THREEPOINT_VECTORS_DIR="${PROJECT_SOURCE_DIR}/tests/vectors")
+  if(TARGET Eigen3::Eigen)
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen)
+    target_compile_definitions(${name} PRIVATE THREEPOINT_HAVE_EIGEN=1)
+  endif()
+  if(EXISTS /usr/include/glm/glm.hpp)
+    target_compile_definitions(${name} PRIVATE THREEPOINT_HAVE_GLM=1)
+  endif()
+endfunction()
+
+file(GLOB THREEPOINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
+threepoint_test(threepoint_tests ${THREEPOINT_TEST_SOURCES})
+add_test(NAME cpp.unit COMMAND threepoint_tests)
+# the property tests once more with a different seed and more cases
+add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=200)
+
+# Misuse must not compile: an integer scalar.
+add_executable(threepoint_compile_fail_int EXCLUDE_FROM_ALL compile_fail/int_scalar.cpp)
+target_link_libraries(threepoint_compile_fail_int PRIVATE threepoint::threepoint)
+add_test(NAME cpp.compile_fail.int_scalar
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target threepoint_compile_fail_int)
+set_tests_properties(cpp.compile_fail.int_scalar PROPERTIES WILL_FAIL TRUE)
+
+if(NOT THREEPOINT_SANITIZE)
+  # The reference regenerates the golden vectors byte for byte.
+  find_program(THREEPOINT_PYTHON NAMES python3 python)
+  if(DEFINED ENV{THREEPOINT_REF_PYTHON})
+    set(THREEPOINT_PYTHON $ENV{THREEPOINT_REF_PYTHON})
+  endif()
+  add_test(NAME reference.vectors_reproduce
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${THREEPOINT_PYTHON} -DROOT=${PROJECT_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vectors-regen -P ${CMAKE_CURRENT_SOURCE_DIR}/regen_vectors.cmake)
+  # A consumer project outside the tree, each way of using the library.
+  foreach(mode find_package add_subdirectory fetchcontent)
+    add_test(NAME consumer.${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DROOT=${PROJECT_SOURCE_DIR}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode} -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  endforeach()
+endif()

@@ -1,0 +1,30 @@
+# Configure, build and run tests/consumer/project against this source tree in one of three modes.
+file(REMOVE_RECURSE ${WORK})
+set(extra "")
+if(MODE STREQUAL "find_package")
+  # install the library into a private prefix first
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${ROOT} -B ${WORK}/lib -G ${GENERATOR}
+                          -DTHREEPOINT_BUILD_TESTS=OFF -DTHREEPOINT_BUILD_EXAMPLES=OFF -DTHREEPOINT_BUILD_BENCH=OFF
+                          -DCMAKE_INSTALL_PREFIX=${WORK}/prefix RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "configure of the library failed")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --install ${WORK}/lib RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cmake --install failed")
+  endif()
+  set(extra -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${ROOT}/tests/consumer/project -B ${WORK}/build -G ${GENERATOR}
+                        -DMODE=${MODE} -DTHREEPOINT_ROOT=${ROOT} ${extra} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configure of the consumer (${MODE}) failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "build of the consumer (${MODE}) failed")
+endif()
+execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer (${MODE}) ran but failed")
+endif()

@@ -1,0 +1,217 @@
+// The API around the math: errors and their messages, checked / clamped / unchecked evaluation,
+// sampling, end conditions, equivalences the paper states, user vector types.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "common.hpp"
+#ifdef THREEPOINT_HAVE_EIGEN
+#include <threepoint/adapt/eigen.hpp>
+#endif
+#ifdef THREEPOINT_HAVE_GLM
+#include <threepoint/adapt/glm.hpp>
+#endif
+
+namespace {
+using namespace threepoint;
+using tpt::pt;
+using P2 = pt<double, 2>;
+using param = parameterization<double>;
+
+const std::vector<P2> square{{{0, 0}}, {{2, 0}}, {{2, 1}}, {{0, 3}}, {{-1, 1}}};
+
+spline<double, 2> gen(tangent_rule rule, param p, std::vector<P2> pts = square) {
+  spline<double, 2> g;
+  g.points = std::move(pts);
+  g.rule = rule;
+  g.param = std::move(p);
+  return g;
+}
+
+void expect_error(const spline<double, 2>& g, status code, const std::string& fragment) {
+  try {
+    g.build();
+    ADD_FAILURE() << "accepted: expected " << to_string(code);
+  } catch (const invalid_input& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(Api, RejectsBadInputWithAMessage) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  expect_error(gen(tangent_rule::three_point, param::uniform(1.0), {}), status::too_few_points, "at least 2");
+  expect_error(gen(tangent_rule::three_point, param::uniform(1.0), {{{1, 1}}}), status::too_few_points, "got 1");
+  expect_error(gen(tangent_rule::three_point, param::uniform(1.0), {{{0, 0}}, {{nan, 1}}}), status::not_finite, "P[1]");
+  expect_error(gen(tangent_rule::catmull_rom, param::uniform(1.0), {{{0, 0}}, {{1, inf}}}), status::not_finite, "P[1]");
+  expect_error(gen(tangent_rule::three_point, param::uniform(inf)), status::not_finite, "alpha[0]");
+  expect_error(gen(tangent_rule::three_point, param::power(-0.5)), status::bad_parameter, "beta[0] must be >= 0");
+  expect_error(gen(tangent_rule::three_point, param::power(std::vector<double>{0.5, 0.5})), status::size_mismatch, "beta");
+  expect_error(gen(tangent_rule::catmull_rom, param::timestamps({0, 1, 2})), status::size_mismatch, "times");
+  expect_error(gen(tangent_rule::catmull_rom, param::timestamps({0, 1, 1, 2, 3})), status::not_increasing, "times[2]");
+  expect_error(gen(tangent_rule::catmull_rom, param::timestamps({0, 1, 0.5, 2, 3})), status::not_increasing, "times[2]");
+  expect_error(gen(tangent_rule::three_point, param::power(2.0), {{{0, 0}}, {{1e300, 1e300}}}), status::bad_parameter,
+               "overflows");
+  auto g = gen(tangent_rule::three_point, param::uniform(1.0));
+  g.start = end_condition<double, 2>::given({{nan, 0}});
+  expect_error(g, status::not_finite, "start tangent");
+}
+
+TEST(Api, CheckedClampedUnchecked) {
+  const auto c = gen(tangent_rule::catmull_rom, param::centripetal()).build();
+  P2 out{{7, 7}};
+  EXPECT_EQ(c.try_evaluate(c.domain_end() + 1e-9, 0, out), status::out_of_domain);
+  EXPECT_EQ(c.try_evaluate(std::numeric_limits<double>::quiet_NaN(), 0, out), status::out_of_domain);
+  EXPECT_EQ(c.try_evaluate(c.domain_begin(), 3, out), status::bad_parameter);
+  EXPECT_EQ(out, (P2{{7, 7}})) << "a rejected call leaves the output untouched";
+  EXPECT_EQ(c.try_evaluate(c.domain_end(), 0, out), status::ok);
+  EXPECT_LE(tpt::dist_inf(out, square.back()), 1e-14);
+  EXPECT_THROW(c.evaluate(-1.0), std::domain_error);
+  EXPECT_EQ(c.evaluate_clamped(-5.0), square.front());
+  EXPECT_LE(tpt::dist_inf(c.evaluate_clamped(1e9), square.back()), 1e-14);
+  EXPECT_EQ(c.evaluate_clamped(std::numeric_limits<double>::quiet_NaN()), square.front());
+  // unchecked extrapolates the end polynomial: continuous at the domain end
+  EXPECT_LE(tpt::dist_inf(c.evaluate_unchecked(c.domain_end() + 1e-9), square.back()), 1e-7);
+}
+
+TEST(Api, SampleMatchesEvaluate) {
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
+    const auto c = gen(rule, param::power(0.5)).build();
+    const std::size_t per = 10;
+    for (int d = 0; d <= 2; ++d) {
+      std::vector<double> buf(c.sample_count(per) * 2);
+      ASSERT_EQ(c.sample(per, buf.data(), buf.size(), d), status::ok);
+      for (std::size_t r = 0; r < c.size(); ++r)
+        for (std::size_t i = 0; i < per; ++i) {
+          const auto want = c.segments()[r].derivative_at(double(i) / per, d);
+          for (int k = 0; k < 2; ++k) EXPECT_NEAR(buf[(r * per + i) * 2 + k], want[k], 1e-12 * (1 + std::fabs(want[k])));
+        }
+      const auto last = c.evaluate(c.domain_end(), d);
+      EXPECT_NEAR(buf[buf.size() - 2], last[0], 1e-12 * (1 + std::fabs(last[0])));
+    }
+    std::vector<double> small(5);
+    EXPECT_EQ(c.sample(per, small.data(), small.size()), status::size_mismatch);
+    EXPECT_EQ(c.sample(0, small.data(), small.size()), status::bad_parameter);
+  }
+}
+
+TEST(Api, EndConditions) {
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
+    auto g = gen(rule, param::power(0.5));
+    g.start = end_condition<double, 2>::at_rest();
+    g.end = end_condition<double, 2>::at_rest();
+    auto c = g.build();
+    EXPECT_EQ(c.evaluate(c.domain_begin(), 1), (P2{{0, 0}}));
+    if (rule == tangent_rule::catmull_rom) {
+      EXPECT_LE(max_abs(c.evaluate(c.domain_end(), 1)), 1e-13);
+    }
+    g.start = end_condition<double, 2>::given({{0.25, -3}});
+    g.end = end_condition<double, 2>::given({{1, 2}});
+    c = g.build();
+    EXPECT_LE(tpt::dist_inf(c.evaluate(c.domain_begin(), 1), P2{{0.25, -3}}), 1e-14);
+    if (rule == tangent_rule::catmull_rom) {
+      EXPECT_LE(tpt::dist_inf(c.evaluate(c.domain_end(), 1), P2{{1, 2}}), 1e-13);
+    }
+    // default (extend): TPS segment 0 is the straight chord at constant speed
+    c = gen(rule, param::power(0.5)).build();
+    const auto& s0 = c.segments()[0];
+    const P2 q0 = (1.0 / s0.h) * (square[1] - square[0]);
+    EXPECT_LE(tpt::dist_inf(c.evaluate(0.0, 1), q0), 1e-14);
+    if (rule == tangent_rule::three_point) {
+      for (double w = 0; w <= 1; w += 0.125) EXPECT_LE(tpt::dist_inf(s0.velocity_at(w), q0), 1e-14);
+    }
+  }
+}
+
+// Paper sect. 3: beta = 0 is uniform TPS with alpha = 1 and uniform CR with alpha = 0.5.
+TEST(Api, BetaZeroIsUniform) {
+  for (auto [rule, alpha] : {std::pair{tangent_rule::three_point, 1.0}, std::pair{tangent_rule::catmull_rom, 0.5}}) {
+    const auto a = gen(rule, param::power(0.0)).build(), b = gen(rule, param::uniform(alpha)).build();
+    for (double t = 0; t <= 4; t += 0.1) EXPECT_LE(tpt::dist_inf(a.evaluate(t), b.evaluate(t)), 1e-14);
+  }
+}
+
+// Repeated points under the power rule: skipped, and the curve equals the one without them.
+TEST(Api, RepeatedPointsAreSkipped) {
+  std::vector<P2> dup = square;
+  dup.insert(dup.begin() + 2, dup[2]);
+  dup.insert(dup.begin(), dup[0]);
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
+    for (double beta : {0.5, 1.0, 2.0}) {
+      const auto a = gen(rule, param::power(beta), dup).build(), b = gen(rule, param::power(beta)).build();
+      ASSERT_EQ(a.domain_end(), b.domain_end());
+      for (double s = 0; s <= 1; s += 1.0 / 64) {
+        const double t = s * b.domain_end();
+        for (int d = 0; d <= 1; ++d) EXPECT_LE(tpt::dist_inf(a.evaluate(t, d), b.evaluate(t, d)), 1e-13) << beta;
+      }
+      EXPECT_TRUE(a.segments()[0].skipped());
+      EXPECT_EQ(a.evaluate(a.knots()[3], 0), dup[3]);
+    }
+    // all points coincide: the constant
+    const auto c = gen(rule, param::power(0.5), {{{1, 2}}, {{1, 2}}, {{1, 2}}}).build();
+    EXPECT_EQ(c.evaluate(0.0), (P2{{1, 2}}));
+    EXPECT_EQ(c.evaluate(0.0, 1), (P2{{0, 0}}));
+  }
+}
+
+TEST(Api, ExtremeCoordinatesStayFinite) {
+  for (double s : {1e-150, 1e150}) {
+    std::vector<P2> pts;
+    for (const auto& p : square) pts.push_back(s * p);
+    for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom})
+      for (const auto& p : {param::uniform(0.5), param::power(0.5), param::power(1.0)}) {
+        const auto c = gen(rule, p, pts).build();
+        for (double w = 0; w <= 1; w += 0.01) {
+          const auto k = c.kinematics_unchecked(w * c.domain_end());
+          EXPECT_TRUE(all_finite(k.position) && all_finite(k.velocity) && all_finite(k.acceleration)) << s;
+        }
+        for (std::size_t r = 0; r < c.size(); ++r) EXPECT_TRUE(std::isfinite(c.max_chord_deviation(r).distance));
+      }
+  }
+}
+
+// A user vector type: any struct with a vector_traits specialisation.
+struct my_vec {
+  float x, y, z;
+};
+}  // namespace
+
+template <>
+struct threepoint::vector_traits<my_vec> {
+  using scalar = float;
+  static constexpr int dim = 3;
+  static float get(const my_vec& v, int i) noexcept { return i == 0 ? v.x : i == 1 ? v.y : v.z; }
+  static my_vec make(const point<float, 3>& p) noexcept { return {p[0], p[1], p[2]}; }
+};
+
+namespace {
+template <class V>
+void check_user_type(const std::vector<V>& pts) {
+  using T = scalar_of<V>;
+  const auto c = three_point_spline(pts, parameterization<T>::centripetal());
+  const auto cr = catmull_rom_spline(pts, parameterization<T>::centripetal());
+  for (std::size_t j = 0; j < pts.size(); ++j) {
+    const V a = from_point<V>(c(c.knots()[j])), b = from_point<V>(cr(cr.knots()[j]));
+    for (int i = 0; i < dim_of<V>; ++i) {
+      EXPECT_NEAR(vector_traits<V>::get(a, i), vector_traits<V>::get(pts[j], i), 1e-5);
+      EXPECT_NEAR(vector_traits<V>::get(b, i), vector_traits<V>::get(pts[j], i), 1e-5);
+    }
+  }
+}
+
+TEST(Api, UserVectorTypes) {
+  check_user_type(std::vector<std::array<double, 3>>{{0, 0, 0}, {1, 0, 2}, {1, 1, 1}, {0, 2, 0}});
+  check_user_type(std::vector<my_vec>{{0, 0, 0}, {1, 0, 2}, {1, 1, 1}, {0, 2, 0}});
+#ifdef THREEPOINT_HAVE_EIGEN
+  check_user_type(std::vector<Eigen::Vector3d>{{0, 0, 0}, {1, 0, 2}, {1, 1, 1}, {0, 2, 0}});
+  check_user_type(std::vector<Eigen::Vector2f>{{0, 0}, {1, 0}, {1, 1}, {0, 2}});
+#else
+  GTEST_SKIP() << "Eigen not found";
+#endif
+#ifdef THREEPOINT_HAVE_GLM
+  check_user_type(std::vector<glm::dvec3>{{0, 0, 0}, {1, 0, 2}, {1, 1, 1}, {0, 2, 0}});
+  check_user_type(std::vector<glm::vec2>{{0, 0}, {1, 0}, {1, 1}, {0, 2}});
+#endif
+}
+}  // namespace
