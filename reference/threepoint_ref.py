@@ -153,6 +153,26 @@ def v_inf(a):
     return max((abs(x) for x in a), default=mpf(0))
 
 
+def tps_pyramid(P0, P1, D1, s_prev, s_r):
+    """Recursive TPS segment as a polynomial in v in [0, s_r], ERRATA B10 pyramid:
+    L01 = P_r + (v/s_{r-1}) D1, L12 = P_r + (v/s_r) D2, M = (1-w) L01 + w L12, F = (1-w) M + w L12."""
+    w = [mpf(0), 1 / s_r]
+    L01 = vp_add(vp_const(P0), vp_mul(vp_const(D1), [mpf(0), 1 / s_prev]))
+    L12 = vp_lerp(vp_const(P0), vp_const(P1), w)
+    M = vp_lerp(L01, L12, w)
+    return vp_lerp(M, L12, w)
+
+
+def tps_timed(P0, P1, D1, dt_prev, dt_r):
+    """Timed TPS segment, ERRATA D: F = P_r + (dt_r/dt_{r-1}) a(w) D1 + (2w^2 - w^3) D2, a(w) = w(w-1)^2,
+    w = (t - t_r)/dt_r; returned as a polynomial in v = t - t_r."""
+    w = [mpf(0), 1 / dt_r]
+    wm1 = p_add(w, [mpf(-1)])
+    a = p_mul(w, p_mul(wm1, wm1))
+    b = p_add(p_scale(p_mul(w, w), 2), p_scale(p_mul(w, p_mul(w, w)), -1))
+    return vp_blend([([mpf(1)], P0), (p_scale(a, dt_r / dt_prev), D1), (b, v_sub(P1, P0))])
+
+
 # ---------------------------------------------------------------------------------------------------
 # Input handling (math.md section 4)
 # ---------------------------------------------------------------------------------------------------
@@ -305,18 +325,9 @@ class Spline:
             w_p1 = [mpf(0), mpf(0), 3 - a_out, a_out - 2]                           # (a-2)u^3+(3-a)u^2
             assert max(abs(x) for x in p_add(p_add(w_m1, w_0), w_p1)[1:]) == 0  # weights sum to 1 (ERRATA C)
             return vp_blend([(w_m1, Pm1), (w_0, P0), (w_p1, P1)])
-        w = [mpf(0), 1 / s_r]  # w = v / s_r
         if self.rule == "power":
-            # ERRATA B10 pyramid: L01 = P_r + (v/s_{r-1}) D1, L12 = P_r + (v/s_r) D2,
-            # M = (1-w) L01 + w L12, F = (1-w) M + w L12
-            L01 = vp_add(vp_const(P0), vp_mul(vp_const(D1), [mpf(0), 1 / s_prev]))
-            L12 = vp_lerp(vp_const(P0), vp_const(P1), w)
-            M = vp_lerp(L01, L12, w)
-            return vp_lerp(M, L12, w)
-        # times, ERRATA D: F = P_r + (dt_r/dt_{r-1}) a(w) D1 + (2w^2 - w^3) D2, a(w) = w(w-1)^2
-        a = p_mul(w, p_mul(p_add(w, [mpf(-1)]), p_add(w, [mpf(-1)])))
-        b = p_add(p_scale(p_mul(w, w), 2), p_scale(p_mul(w, p_mul(w, w)), -1))
-        return vp_blend([([mpf(1)], P0), (p_scale(a, s_r / s_prev), D1), (b, self.D[r])])
+            return tps_pyramid(P0, P1, D1, s_prev, s_r)
+        return tps_timed(P0, P1, D1, s_prev, s_r)
 
     # -- CR -------------------------------------------------------------------------------------------
     def _cr_sides(self, r):
@@ -470,7 +481,10 @@ class Spline:
             dp = dp[:-1]
         cands = [mpf(0), mpf(1)]
         if len(dp) > 1:
-            roots = mp.polyroots(list(reversed(dp)), maxsteps=400, extraprec=400, cleanup=True)
+            try:
+                roots = mp.polyroots(list(reversed(dp)), maxsteps=400, extraprec=400, cleanup=True)
+            except mp.NoConvergence:  # clustered roots: more steps and working precision
+                roots = mp.polyroots(list(reversed(dp)), maxsteps=4000, extraprec=2000, cleanup=True)
             for z in roots:
                 z = mp.mpc(z)
                 if abs(z.imag) < mpf(10) ** -8 and -mpf(10) ** -8 <= z.real <= 1 + mpf(10) ** -8:
@@ -515,8 +529,11 @@ class Spline:
         if n2 == 0:
             sin_t = mpf(1)  # P_r = P_{r+1}: distance from the point, the whole incoming term counts
         else:
-            cos_t = v_dot(D1, D2) / (n1 * n2)
-            sin_t = mp.sqrt(max(1 - cos_t ** 2, mpf(0)))  # (1 - cos^2 theta)^(1/2) of eq. (4)
+            # sin(theta) = (1 - cos^2 theta)^(1/2) of eq. (4), evaluated as the normalised perpendicular
+            # part || D1/||D1|| - cos(theta) D2/||D2|| || of the 7.1.2 derivation (ERRATA A8): 1 - cos^2
+            # itself would cancel to 25 digits for nearly collinear chords
+            e1, e2 = v_scale(D1, 1 / n1), v_scale(D2, 1 / n2)
+            sin_t = v_norm(v_sub(e1, v_scale(e2, v_dot(e1, e2))))
         if self.rule == "uniform":
             return mpf(4) / 27 * abs(c_prev) * n1 * sin_t                  # ERRATA A10
         return mpf(4) / 27 * (self.h[r] / s_prev) * n1 * sin_t             # 7.2.2: ||D1|| s_r/s_{r-1} sin

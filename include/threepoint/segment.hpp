@@ -22,6 +22,7 @@ struct hermite_segment {
   T h = 0;
   T inv_h = 0;  // 1/h, or 0 for a skipped segment
   point<T, N> c[4] = {};
+  point<T, N> d = {};  // the chord P_{r+1} - P_r, exact (the coefficients would round it)
 
   // The cubic Hermite through p0 (tangent m0) and p1 (tangent m1), tangents per unit of the curve
   // parameter: c = p0, h m0, 3D - 2h m0 - h m1, -2D + h m0 + h m1 with D = p1 - p0.
@@ -32,12 +33,13 @@ struct hermite_segment {
     hermite_segment s;
     s.t0 = t0;
     s.h = h;
+    s.d = p1 - p0;
     if (!(h > 0)) {  // skipped: the constant p0
       s.c[0] = p0;
       return s;
     }
     s.inv_h = T(1) / h;
-    const point<T, N> d = p1 - p0;
+    const point<T, N>& d = s.d;
     const point<T, N> a = h * m0;
     const point<T, N> b = h * m1;
     s.c[0] = p0;
@@ -87,8 +89,8 @@ struct hermite_segment {
 
   // The Hermite data back from the coefficients.
   point<T, N> start() const noexcept { return c[0]; }
-  point<T, N> end() const noexcept { return c[0] + c[1] + c[2] + c[3]; }
-  point<T, N> chord() const noexcept { return c[1] + c[2] + c[3]; }
+  point<T, N> end() const noexcept { return c[0] + d; }
+  const point<T, N>& chord() const noexcept { return d; }
   // h m0 and h m1: the tangents scaled to the local parameter w
   point<T, N> start_tangent_w() const noexcept { return c[1]; }
   point<T, N> end_tangent_w() const noexcept {

@@ -19,14 +19,15 @@ template <class T>
 struct parameterization {
   knot_rule rule = knot_rule::uniform;
   std::vector<T> values{T(1)};
+  bool per_segment = false;  // values holds one alpha or beta per segment (n - 1), not one for all
 
-  static parameterization uniform(T alpha) { return {knot_rule::uniform, {alpha}}; }
-  static parameterization uniform(std::vector<T> alphas) { return {knot_rule::uniform, std::move(alphas)}; }
-  static parameterization power(T beta) { return {knot_rule::power, {beta}}; }
-  static parameterization power(std::vector<T> betas) { return {knot_rule::power, std::move(betas)}; }
+  static parameterization uniform(T alpha) { return {knot_rule::uniform, {alpha}, false}; }
+  static parameterization uniform(std::vector<T> alphas) { return {knot_rule::uniform, std::move(alphas), true}; }
+  static parameterization power(T beta) { return {knot_rule::power, {beta}, false}; }
+  static parameterization power(std::vector<T> betas) { return {knot_rule::power, std::move(betas), true}; }
   static parameterization centripetal() { return power(T(0.5)); }
   static parameterization chordal() { return power(T(1)); }
-  static parameterization timestamps(std::vector<T> times) { return {knot_rule::times, std::move(times)}; }
+  static parameterization timestamps(std::vector<T> times) { return {knot_rule::times, std::move(times), false}; }
 };
 
 // The generator: everything that defines a curve. build() validates and evaluates it.
@@ -81,12 +82,16 @@ struct spline {
     }
     std::vector<hermite_segment<T, N>> segs(m);
     std::vector<unsigned char> loop_free(m);
+    std::vector<std::size_t> next_live(m + 1, m);
+    for (std::size_t j = m; j-- > 0;) next_live[j] = h[j] > 0 ? j : next_live[j + 1];
+    std::size_t prev_live = m;  // none yet
     for (std::size_t j = 0; j < m; ++j) {
       segs[j] = hermite_segment<T, N>::make(knots[j], h[j], points[j], points[j + 1], tangent[j], tangent[j + 1]);
       for (int k = 0; k < 4; ++k)
         if (!all_finite(segs[j].c[k]))
           fail(status::bad_parameter, "segment " + std::to_string(j) + " overflows; scale the points");
-      loop_free[j] = guarantees_no_loop(j, h) ? 1 : 0;
+      loop_free[j] = guarantees_no_loop(j, h, prev_live, next_live[j + 1]) ? 1 : 0;
+      if (h[j] > 0) prev_live = j;
     }
     return curve<T, N>(std::move(knots), std::move(segs), std::move(loop_free), rule);
   }
@@ -96,13 +101,14 @@ struct spline {
     throw invalid_input(s, "threepoint: " + what);
   }
 
-  T value(std::size_t j) const { return param.values.size() == 1 ? param.values[0] : param.values[j]; }
+  T value(std::size_t j) const { return param.per_segment ? param.values[j] : param.values[0]; }
   T scale(std::size_t j) const {
     return param.rule == knot_rule::uniform ? uniform_scale(rule, value(j)) : T(1);
   }
 
-  // docs/math.md sect. 3.
-  bool guarantees_no_loop(std::size_t j, const std::vector<T>& h) const {
+  // docs/math.md sect. 3. prev / next: the nearest segments with h > 0 before and after j
+  // (m if none), whose chords enter segment j's tangents.
+  bool guarantees_no_loop(std::size_t j, const std::vector<T>& h, std::size_t prev, std::size_t next) const {
     if (!(h[j] > 0)) return true;  // a skipped segment is a point
     if (rule == tangent_rule::three_point) {
       // ERRATA B2 (uniform, lambda = alpha of the segment's own chord), B3 / D (lambda = 1)
@@ -111,13 +117,10 @@ struct spline {
       return lambda >= 0 && lambda < 4;
     }
     // CR: centripetal only (Yuksel, Schaefer & Keyser 2011), ends extended
-    if (param.rule != knot_rule::power) return false;
     const std::size_t m = h.size();
-    const std::size_t lo = j == 0 ? 0 : j - 1, hi = j + 1 < m ? j + 1 : j;
-    for (std::size_t i = lo; i <= hi; ++i)
-      if (value(i) != T(0.5)) return false;
-    if (j == 0 && start.kind != end_kind::extend) return false;
-    if (j + 1 == m && end.kind != end_kind::extend) return false;
+    if (param.rule != knot_rule::power || value(j) != T(0.5)) return false;
+    if (prev == m ? start.kind != end_kind::extend : value(prev) != T(0.5)) return false;
+    if (next == m ? end.kind != end_kind::extend : value(next) != T(0.5)) return false;
     return true;
   }
 
@@ -131,9 +134,10 @@ struct spline {
     if (param.rule == knot_rule::times) {
       if (nv != n)
         fail(status::size_mismatch, "times: need one time per point (" + std::to_string(n) + "), got " + std::to_string(nv));
-    } else if (nv != 1 && nv != n - 1) {
-      fail(status::size_mismatch, std::string(name) + ": need 1 value or one per segment (" + std::to_string(n - 1) +
-                                      "), got " + std::to_string(nv));
+    } else if (param.per_segment ? nv != n - 1 : nv != 1) {
+      fail(status::size_mismatch, std::string(name) + (param.per_segment ? ": need one value per segment (" + std::to_string(n - 1) + ")"
+                                                                         : std::string(": need one value")) +
+                                      ", got " + std::to_string(nv));
     }
     for (std::size_t i = 0; i < nv; ++i) {
       const T x = param.values[i];

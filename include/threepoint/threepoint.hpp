@@ -10,3 +10,4 @@
 #include "status.hpp"
 #include "tangent_rules.hpp"
 #include "version.hpp"
+#include "stream.hpp"

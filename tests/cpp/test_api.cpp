@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "common.hpp"
@@ -20,6 +21,9 @@ using P2 = pt<double, 2>;
 using param = parameterization<double>;
 
 const std::vector<P2> square{{{0, 0}}, {{2, 0}}, {{2, 1}}, {{0, 3}}, {{-1, 1}}};
+
+// a size the optimiser cannot see (keeps -Warray-bounds quiet about the deliberate misuse)
+std::size_t buf_size_hint() { return static_cast<std::size_t>(std::getenv("THREEPOINT_NEVER_SET") ? 1 : 5); }
 
 spline<double, 2> gen(tangent_rule rule, param p, std::vector<P2> pts = square) {
   spline<double, 2> g;
@@ -90,7 +94,7 @@ TEST(Api, SampleMatchesEvaluate) {
       const auto last = c.evaluate(c.domain_end(), d);
       EXPECT_NEAR(buf[buf.size() - 2], last[0], 1e-12 * (1 + std::fabs(last[0])));
     }
-    std::vector<double> small(5);
+    std::vector<double> small(buf_size_hint());
     EXPECT_EQ(c.sample(per, small.data(), small.size()), status::size_mismatch);
     EXPECT_EQ(c.sample(0, small.data(), small.size()), status::bad_parameter);
   }

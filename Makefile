@@ -1,0 +1,60 @@
+# threepoint: the two commands of the README are `make demo` and `make test`.
+SHELL := /bin/bash
+JOBS  ?= 2
+BUILD ?= build
+VENV  := .venv
+PY    := $(VENV)/bin/python
+
+.PHONY: all setup build test test-cpp test-sanitize test-python test-js demo bench web clean
+
+all: build
+
+setup:
+	scripts/setup.sh
+
+build:
+	scripts/setup.sh cpp
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Every test: C++ (with the reference check and consumer projects), C++ under ASan+UBSan,
+# Python, TypeScript and the browser page.
+test: setup
+	$(MAKE) test-cpp test-sanitize test-python test-js
+	@echo "make test: all suites passed"
+
+test-cpp: build
+	THREEPOINT_REF_PYTHON=$(abspath $(PY)) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+test-sanitize:
+	cmake -S . -B $(BUILD)-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTHREEPOINT_SANITIZE=ON \
+	  -DTHREEPOINT_BUILD_EXAMPLES=OFF -DTHREEPOINT_BUILD_BENCH=OFF
+	cmake --build $(BUILD)-sanitize -j $(JOBS)
+	ctest --test-dir $(BUILD)-sanitize --output-on-failure -j $(JOBS)
+
+test-python:
+	@if [ -f pyproject.toml ]; then \
+	  scripts/setup.sh python && $(PY) -m pip install -q --no-build-isolation ".[plot]" && \
+	  $(PY) -m pytest -q tests/python; \
+	else echo "test-python: no Python package yet"; fi
+
+test-js:
+	@if [ -f js/package.json ]; then \
+	  scripts/setup.sh js browser && cd js && npm test; \
+	else echo "test-js: no TypeScript package yet"; fi
+
+# The main job: the paper's figures and tables on a built-in example.
+demo:
+	@if [ -f pyproject.toml ]; then \
+	  scripts/setup.sh cpp python && $(PY) -m pip install -q --no-build-isolation ".[plot]" && \
+	  $(VENV)/bin/threepoint demo --out out; \
+	else $(MAKE) build && $(BUILD)/examples/cpp/01_quickstart && $(BUILD)/examples/cpp/02_robot_retarget; fi
+
+bench: build
+	$(BUILD)/bench/threepoint_bench
+
+web:
+	scripts/setup.sh js && cd js && npm run dev
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-sanitize out

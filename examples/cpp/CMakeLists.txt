@@ -1,0 +1,8 @@
+foreach(ex 01_quickstart 02_robot_retarget 03_network_smoothing)
+  add_executable(${ex} ${ex}.cpp)
+  target_link_libraries(${ex} PRIVATE threepoint::threepoint)
+  target_compile_options(${ex} PRIVATE -Wall -Wextra -Wpedantic)
+  if(THREEPOINT_BUILD_TESTS)
+    add_test(NAME example.${ex} COMMAND ${ex})
+  endif()
+endforeach()

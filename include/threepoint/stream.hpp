@@ -1,0 +1,439 @@
+// The real-time stream: push points as they arrive, sample at any moment, change the next point
+// during an ongoing interpolation (paper sect. 4). Fixed-size state; after construction nothing
+// allocates, nothing throws, and every call takes bounded time. Policy: docs/streaming.md.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "knot_rules.hpp"
+#include "segment.hpp"
+#include "status.hpp"
+#include "tangent_rules.hpp"
+
+namespace threepoint {
+
+template <class T, int N>
+struct stream_options {
+  tangent_rule rule = tangent_rule::three_point;
+  knot_rule knots = knot_rule::uniform;  // uniform (alpha), power (beta) or times (push with a time)
+  T alpha = T(1);                        // uniform knots: eq. (2) / (3)
+  T beta = T(0.5);                       // power knots: s = |D|^beta, eq. (7)
+  T time_scale = T(1);                   // parameter-driven clock: a segment lasts f (uniform) or f s_r (power)
+  end_condition<T, N> start = end_condition<T, N>::extend();
+  end_condition<T, N> end = end_condition<T, N>::extend();  // CR: used by finish() for the last segment
+  T horizon = T(0);      // how far the output may run past the newest ready point, then it holds; <= 0: the newest segment's length
+  T retarget_beta0 = T(0);  // 0: retarget is C1 (eq. 12 with beta_0 = 0); otherwise G1 with m = P' / |P'|^beta_0
+  T catch_up = T(0.5);      // times: a late segment lasts at least this fraction of its data interval
+  std::size_t history = 16; // segments kept for sampling behind the clock
+};
+
+template <class T, int N>
+class stream {
+ public:
+  using point_type = point<T, N>;
+  using segment_type = hermite_segment<T, N>;
+  using options = stream_options<T, N>;
+
+  // Validates the options (throws invalid_input) and allocates the fixed state.
+  explicit stream(const options& o = options()) : opt_(o) {
+    auto bad = [](const char* what) { throw invalid_input(status::bad_parameter, std::string("threepoint stream: ") + what); };
+    if (!std::isfinite(o.alpha)) throw invalid_input(status::not_finite, "threepoint stream: alpha is not finite");
+    if (!std::isfinite(o.beta) || o.beta < 0) bad("beta must be finite and >= 0");
+    if (!std::isfinite(o.time_scale) || !(o.time_scale > 0)) bad("time_scale must be finite and > 0");
+    if (!std::isfinite(o.horizon)) bad("horizon must be finite");
+    if (!std::isfinite(o.retarget_beta0) || o.retarget_beta0 < 0) bad("retarget_beta0 must be finite and >= 0");
+    if (!std::isfinite(o.catch_up) || !(o.catch_up > 0) || o.catch_up > 1) bad("catch_up must be in (0, 1]");
+    if (o.history < 4) bad("history must be at least 4 segments");
+    if (o.start.kind == end_kind::tangent && !all_finite(o.start.tangent))
+      throw invalid_input(status::not_finite, "threepoint stream: start tangent is not finite");
+    if (o.end.kind == end_kind::tangent && !all_finite(o.end.tangent))
+      throw invalid_input(status::not_finite, "threepoint stream: end tangent is not finite");
+    ring_.resize(o.history);
+  }
+
+  const options& settings() const noexcept { return opt_; }
+  bool timed() const noexcept { return opt_.knots == knot_rule::times; }
+
+  // ---- pushing ---------------------------------------------------------------------------
+  status push(const point_type& p) noexcept {
+    if (timed()) return status::bad_parameter;  // a timed stream needs push(p, time)
+    return push_impl(p, T(0));
+  }
+  status push(const point_type& p, T time) noexcept {
+    if (!timed()) return status::bad_parameter;  // only a timed stream takes times
+    if (!std::isfinite(time)) return status::not_finite;
+    if (count_points_ > 0 && !(time > last_data_time_)) return status::not_increasing;
+    return push_impl(p, time);
+  }
+
+  // The stream ends: CR's pending segment becomes final with the end condition (options.end),
+  // as the batch curve's last segment. TPS has nothing pending. Later pushes continue from there.
+  status finish() noexcept {
+    if (!has_pending_) return status::ok;
+    if (has_clock_ && clock_ > ka_) {  // the output already ran past the anchor: rejoin first
+      const point_type from = tail_at(clock_).position;
+      T hp = 0;
+      const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
+      if (s != status::ok) return s;
+      commit_tail(clock_);
+      qp_ = make_quotient(pp_ - from, hp);
+      if (!qp_.present) {
+        has_pending_ = false;
+        return status::ok;
+      }
+    }
+    const point_type mp = knot_tangent(opt_.rule, qp_, chord_quotient<T, N>{}, scale(), opt_.start, opt_.end);
+    append(segment_type::make(ka_, qp_.h, pa_, pp_, ma_, mp));
+    ka_ += qp_.h;
+    last_h_ = qp_.h;
+    pa_ = pp_;
+    ma_ = mp;
+    anchor_data_time_ = pending_data_time_;
+    ++count_points_;
+    has_pending_ = false;
+    return status::ok;
+  }
+
+  // ---- sampling --------------------------------------------------------------------------
+  // Position, velocity and acceleration at t (velocity per unit of t). Advances the clock to t
+  // if t is later; the clock decides where a late point rejoins (docs/streaming.md).
+  status sample(T t, kinematics<T, N>& out) noexcept {
+    const status s = peek(t, out);
+    if (s == status::ok && (!has_clock_ || t > clock_)) {
+      clock_ = t;
+      has_clock_ = true;
+    }
+    return s;
+  }
+  status evaluate(T t, int derivative, point_type& out) noexcept {
+    if (derivative < 0 || derivative > 2) return status::bad_parameter;
+    kinematics<T, N> k;
+    const status s = sample(t, k);
+    if (s != status::ok) return s;
+    out = derivative == 0 ? k.position : derivative == 1 ? k.velocity : k.acceleration;
+    return status::ok;
+  }
+  // The same without moving the clock.
+  status peek(T t, kinematics<T, N>& out) const noexcept {
+    if (count_points_ == 0) return status::not_ready;
+    if (!std::isfinite(t)) return status::not_finite;
+    if (t < domain_begin()) return status::out_of_domain;
+    if (t > ka_ || count_ == 0) {
+      out = tail_at(t);
+      return status::ok;
+    }
+    const segment_type& s = ring_at(find(t));
+    out = s.kinematics_at(s.skipped() ? T(0) : s.local(t));
+    return status::ok;
+  }
+
+  // ---- retarget (paper sect. 4) -------------------------------------------------------------
+  // Stop the current segment at `at` and continue from the position and velocity there toward
+  // p (eq. 12 for TPS, eq. 13 for CR, both the Hermite with start tangent P', ERRATA B8). `at`
+  // must not precede the clock and must lie in the segment the clock is in. Points pushed after
+  // the current segment belonged to the old plan and are dropped.
+  status retarget(const point_type& p, T at) noexcept {
+    if (timed()) return status::bad_parameter;
+    return retarget_impl(p, at, T(0));
+  }
+  status retarget(const point_type& p, T at, T time) noexcept {
+    if (!timed()) return status::bad_parameter;
+    if (!std::isfinite(time)) return status::not_finite;
+    if (std::isfinite(at) && !(time > at)) return status::not_increasing;
+    return retarget_impl(p, at, time);
+  }
+
+  // ---- what the stream knows -----------------------------------------------------------------
+  std::size_t pushed() const noexcept { return pushed_; }
+  std::size_t segments() const noexcept { return count_; }  // retained, final segments
+  const segment_type& segment(std::size_t i) const noexcept { return ring_at(i); }  // 0 = oldest
+  // Points a segment needs beyond its end point before it is final: TPS 0, CR 1.
+  int latency_points() const noexcept { return opt_.rule == tangent_rule::three_point ? 0 : 1; }
+  // The curve is final up to here; past it the output extrapolates (docs/streaming.md).
+  T ready_until() const noexcept { return ka_; }
+  // The knot of the newest point (for CR one interval past ready_until()).
+  T newest_knot() const noexcept { return has_pending_ ? ka_ + qp_.h : ka_; }
+  // How far the final curve runs behind the newest point, in the curve parameter.
+  T lag() const noexcept { return newest_knot() - ready_until(); }
+  T clock() const noexcept { return has_clock_ ? clock_ : -std::numeric_limits<T>::infinity(); }
+  T domain_begin() const noexcept { return count_ > 0 ? ring_at(0).t0 : ka_; }
+  bool ready() const noexcept { return count_points_ > 0; }
+
+  void reset() noexcept {
+    head_ = count_ = 0;
+    count_points_ = pushed_ = 0;
+    has_pending_ = has_clock_ = false;
+  }
+
+ private:
+  // ---- the ring of final segments -----------------------------------------------------------
+  const segment_type& ring_at(std::size_t i) const noexcept { return ring_[(head_ + i) % ring_.size()]; }
+  segment_type& ring_at(std::size_t i) noexcept { return ring_[(head_ + i) % ring_.size()]; }
+  void append(const segment_type& s) noexcept {
+    if (count_ == ring_.size()) {  // drop the oldest
+      head_ = (head_ + 1) % ring_.size();
+      --count_;
+    }
+    ring_at(count_++) = s;
+  }
+  // Newest retained segment containing t (right-continuous, skipped segments passed over).
+  std::size_t find(T t) const noexcept {
+    std::size_t i = count_;
+    while (i-- > 0) {
+      const segment_type& s = ring_at(i);
+      if (!s.skipped() && s.t0 <= t) return i;
+    }
+    return 0;
+  }
+
+  // ---- the state past ready_until(): extrapolate along the end tangent, then hold -----------
+  // p = P_a + m (tau - tau^2 / 2H) for tau < H, velocity m (1 - tau/H): C1 into a stop at P_a + m H / 2.
+  T horizon() const noexcept {
+    if (opt_.horizon > 0) return opt_.horizon;
+    return last_h_ > 0 ? last_h_ : opt_.time_scale;
+  }
+  kinematics<T, N> tail_at(T t) const noexcept {
+    const T H = horizon();
+    const point_type m = ma_known_ ? ma_ : point_type::zero();
+    T tau = t - ka_;
+    if (tau < 0) tau = 0;
+    kinematics<T, N> k;
+    if (tau < H) {
+      k.position = pa_ + (tau - tau * tau / (T(2) * H)) * m;
+      k.velocity = (T(1) - tau / H) * m;
+      k.acceleration = (T(-1) / H) * m;
+    } else {
+      k.position = pa_ + (H / T(2)) * m;
+      k.velocity = point_type::zero();
+      k.acceleration = point_type::zero();
+    }
+    return k;
+  }
+  // Record the tail from ready_until() to t as segments, and make t the new anchor (used when a
+  // late point rejoins and by retarget inside the tail). A Hermite piece reproduces the quadratic.
+  void commit_tail(T t) noexcept {
+    const T H = horizon();
+    const T t_end = t < ka_ + H ? t : ka_ + H;
+    const kinematics<T, N> a = tail_at(ka_), b = tail_at(t_end);
+    if (t_end > ka_) append(segment_type::make(ka_, t_end - ka_, a.position, b.position, a.velocity, b.velocity));
+    const kinematics<T, N> c = tail_at(t);
+    if (t > t_end) append(segment_type::make(t_end, t - t_end, b.position, c.position, b.velocity, c.velocity));
+    ka_ = t;
+    pa_ = c.position;
+    ma_ = c.velocity;
+    ma_known_ = true;
+  }
+
+  // ---- knots --------------------------------------------------------------------------------
+  // Parameter length of the segment from `from` (at knot k_from) to p, whose data time is `time`.
+  status interval(const point_type& from, T k_from, T data_from, const point_type& p, T time, T& h) const noexcept {
+    if (opt_.knots == knot_rule::uniform) {
+      h = opt_.time_scale;  // sect. 2: one unit per segment
+      return status::ok;
+    }
+    if (opt_.knots == knot_rule::power) {  // eq. (7)
+      const status s = power_interval(p - from, opt_.beta, h);
+      h *= opt_.time_scale;
+      return s != status::ok ? s : std::isfinite(h) ? status::ok : status::bad_parameter;
+    }
+    // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
+    // less than catch_up of the data interval
+    h = time - k_from;
+    const T floor = opt_.catch_up * (time - data_from);
+    if (!(h >= floor)) h = floor;
+    return std::isfinite(h) && h > 0 ? status::ok : status::bad_parameter;
+  }
+  T scale() const noexcept {
+    return opt_.knots == knot_rule::uniform ? uniform_scale(opt_.rule, opt_.alpha) : T(1);
+  }
+
+  // ---- push ---------------------------------------------------------------------------------
+  status push_impl(const point_type& p, T time) noexcept {
+    if (!all_finite(p)) return status::not_finite;
+    if (count_points_ == 0) {  // the first point: the anchor
+      ka_ = timed() ? time : T(0);
+      pa_ = p;
+      ma_known_ = opt_.start.kind != end_kind::extend;
+      ma_ = opt_.start.kind == end_kind::tangent ? opt_.start.tangent : point_type::zero();
+      anchor_data_time_ = last_data_time_ = time;
+      count_points_ = 1;
+      ++pushed_;
+      return status::ok;
+    }
+    return opt_.rule == tangent_rule::three_point ? push_three_point(p, time) : push_catmull_rom(p, time);
+  }
+
+  // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
+  status push_three_point(const point_type& p, T time) noexcept {
+    // a late point rejoins from where the output is now (the clock), C1 (docs/streaming.md)
+    const bool late = has_clock_ && clock_ > ka_;
+    const T k0 = late ? clock_ : ka_;
+    const point_type p0 = late ? tail_at(clock_).position : pa_;
+    T h = 0;
+    const status s = interval(p0, k0, anchor_data_time_, p, time, h);
+    if (s != status::ok) return s;
+    const chord_quotient<T, N> q = make_quotient(p - p0, h);
+    if (!all_finite(q.q)) return status::bad_parameter;
+    if (late) commit_tail(clock_);
+    ++pushed_;
+    last_data_time_ = time;
+    if (!q.present) return status::ok;  // repeated point under the power rule: skipped
+    const point_type m1 = three_point_tangent(q, scale());
+    const point_type m0 = ma_known_ ? ma_ : knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
+    append(segment_type::make(ka_, h, pa_, p, m0, m1));
+    ka_ += h;
+    pa_ = p;
+    ma_ = m1;
+    ma_known_ = true;
+    anchor_data_time_ = time;
+    last_h_ = h;
+    ++count_points_;
+    return status::ok;
+  }
+
+  // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
+  status push_catmull_rom(const point_type& p, T time) noexcept {
+    if (!has_pending_) {  // the first point after the anchor
+      const bool late = has_clock_ && clock_ > ka_;
+      const T k0 = late ? clock_ : ka_;
+      const point_type p0 = late ? tail_at(clock_).position : pa_;
+      T h = 0;
+      const status s = interval(p0, k0, anchor_data_time_, p, time, h);
+      if (s != status::ok) return s;
+      const chord_quotient<T, N> q = make_quotient(p - p0, h);
+      if (!all_finite(q.q)) return status::bad_parameter;
+      if (late) commit_tail(clock_);
+      ++pushed_;
+      last_data_time_ = time;
+      if (!q.present) return status::ok;
+      if (!ma_known_) ma_ = knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
+      ma_known_ = true;
+      set_pending(p, time, q);
+      return status::ok;
+    }
+    // a late point: the output is already past the anchor, so the pending segment restarts from
+    // the clock (docs/streaming.md); computed first, committed only once p is accepted
+    const bool late = has_clock_ && clock_ > ka_;
+    chord_quotient<T, N> qp = qp_;
+    if (late) {
+      const point_type from = tail_at(clock_).position;
+      T hp = 0;
+      const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
+      if (s != status::ok) return s;
+      qp = make_quotient(pp_ - from, hp);
+    }
+    // the chord pending -> p decides the pending point's tangent (eq. 9)
+    T h = 0;
+    const status s = interval(pp_, (late ? clock_ : ka_) + qp.h, pending_data_time_, p, time, h);
+    if (s != status::ok) return s;
+    const chord_quotient<T, N> q = make_quotient(p - pp_, h);
+    if (!all_finite(q.q) || !all_finite(qp.q)) return status::bad_parameter;
+    ++pushed_;
+    last_data_time_ = time;
+    if (!q.present) return status::ok;  // repeated pending point under the power rule: skipped
+    if (late) {
+      commit_tail(clock_);
+      qp_ = qp;
+      if (!qp_.present) {  // the clock stands on the pending point itself
+        set_pending(p, time, q);
+        return status::ok;
+      }
+    }
+    const point_type mp = catmull_rom_tangent(qp_, q, scale());
+    append(segment_type::make(ka_, qp_.h, pa_, pp_, ma_, mp));
+    ka_ += qp_.h;
+    last_h_ = qp_.h;
+    pa_ = pp_;
+    ma_ = mp;
+    anchor_data_time_ = pending_data_time_;
+    ++count_points_;
+    set_pending(p, time, q);
+    return status::ok;
+  }
+  void set_pending(const point_type& p, T time, const chord_quotient<T, N>& q) noexcept {
+    pp_ = p;
+    pending_data_time_ = time;
+    qp_ = q;
+    has_pending_ = true;
+  }
+
+  // ---- retarget -----------------------------------------------------------------------------
+  status retarget_impl(const point_type& p, T at, T time) noexcept {
+    if (!all_finite(p)) return status::not_finite;
+    if (!std::isfinite(at)) return status::not_finite;
+    if (count_points_ == 0) return status::not_ready;
+    // the current segment: the one the clock is in (the newest one before any sample)
+    const T lo = has_clock_ ? clock_ : (count_ > 0 ? ring_at(count_ - 1).t0 : ka_);
+    if (at < lo) return status::out_of_domain;
+    // inside the final curve the current segment ends at its knot; past it the tail is current
+    if (lo < ka_ && count_ > 0 && at > ring_at(find(lo)).t1()) return status::out_of_domain;
+    kinematics<T, N> k;
+    if (peek(at, k) != status::ok) return status::out_of_domain;
+    const T speed = norm(k.velocity);
+    const point_type m = (opt_.retarget_beta0 == T(0) || !(speed > 0))
+                             ? k.velocity
+                             : (T(1) / std::pow(speed, opt_.retarget_beta0)) * k.velocity;  // eq. 12, G1 for beta_0 != 0
+    T h = 0;
+    const status s = interval(k.position, at, at, p, time, h);
+    if (s != status::ok) return s;
+    const chord_quotient<T, N> q = make_quotient(p - k.position, h);
+    if (!all_finite(q.q) || !all_finite(m)) return status::bad_parameter;
+    // accepted: truncate the history at `at`
+    if (at > ka_ || count_ == 0) {
+      if (at > ka_) commit_tail(at);
+    } else {
+      std::size_t i = find(at);
+      segment_type& cur = ring_at(i);
+      if (cur.t0 < at && !cur.skipped()) {
+        const kinematics<T, N> a = cur.kinematics_at(0);
+        cur = segment_type::make(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
+        count_ = i + 1;
+      } else {
+        count_ = i;  // `at` is the start of that segment: drop it
+      }
+    }
+    ka_ = at;
+    pa_ = k.position;
+    ma_ = m;
+    ma_known_ = true;
+    has_pending_ = false;
+    anchor_data_time_ = at;
+    ++pushed_;
+    last_data_time_ = timed() ? time : last_data_time_;
+    if (!q.present) return status::ok;
+    if (opt_.rule == tangent_rule::three_point) {
+      append(segment_type::make(ka_, h, pa_, p, ma_, three_point_tangent(q, scale())));
+      ka_ += h;
+      pa_ = p;
+      ma_ = three_point_tangent(q, scale());
+      anchor_data_time_ = time;
+      last_h_ = h;
+    } else {
+      set_pending(p, time, q);
+    }
+    ++count_points_;
+    return status::ok;
+  }
+
+  options opt_;
+  std::vector<segment_type> ring_;
+  std::size_t head_ = 0, count_ = 0;
+  // the anchor: the end of the final curve (knot, point, tangent)
+  T ka_ = 0;
+  point_type pa_{}, ma_{};
+  bool ma_known_ = false;
+  T anchor_data_time_ = 0, last_data_time_ = 0, last_h_ = 0;
+  // CR: the newest point, whose segment is not final yet, and the chord to it
+  bool has_pending_ = false;
+  point_type pp_{};
+  T pending_data_time_ = 0;
+  chord_quotient<T, N> qp_{};
+  bool has_clock_ = false;
+  T clock_ = 0;
+  std::size_t count_points_ = 0, pushed_ = 0;
+};
+
+}  // namespace threepoint

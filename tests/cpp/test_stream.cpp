@@ -1,0 +1,335 @@
+// The real-time stream: equals the batch curve, C1 across joins, retargets and late rejoins,
+// allocates nothing after construction, and a rejected call changes nothing.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "common.hpp"
+
+// Count every allocation in this test binary.
+static std::atomic<long> g_news{0};
+void* operator new(std::size_t n) {
+  ++g_news;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+using namespace threepoint;
+using tpt::pt;
+using P3 = pt<double, 3>;
+using opts = stream_options<double, 3>;
+
+struct method {
+  tangent_rule rule;
+  knot_rule knots;
+  double value;
+  const char* name;
+};
+const method methods[] = {
+    {tangent_rule::three_point, knot_rule::uniform, 1.0, "tps uniform"},
+    {tangent_rule::three_point, knot_rule::uniform, 0.7, "tps alpha 0.7"},
+    {tangent_rule::three_point, knot_rule::power, 0.5, "tps beta 0.5"},
+    {tangent_rule::three_point, knot_rule::times, 0, "tps times"},
+    {tangent_rule::catmull_rom, knot_rule::uniform, 0.5, "cr uniform"},
+    {tangent_rule::catmull_rom, knot_rule::power, 0.5, "cr centripetal"},
+    {tangent_rule::catmull_rom, knot_rule::times, 0, "cr times"},
+};
+
+opts options_of(const method& m) {
+  opts o;
+  o.rule = m.rule;
+  o.knots = m.knots;
+  if (m.knots == knot_rule::uniform) o.alpha = m.value;
+  if (m.knots == knot_rule::power) o.beta = m.value;
+  return o;
+}
+
+spline<double, 3> batch_of(const method& m, const std::vector<P3>& pts, const std::vector<double>& times) {
+  spline<double, 3> g;
+  g.points = pts;
+  g.rule = m.rule;
+  g.param = m.knots == knot_rule::uniform ? parameterization<double>::uniform(m.value)
+            : m.knots == knot_rule::power ? parameterization<double>::power(m.value)
+                                          : parameterization<double>::timestamps(times);
+  return g;
+}
+
+status push(stream<double, 3>& s, const P3& p, double t) { return s.timed() ? s.push(p, t) : s.push(p); }
+
+double seg_scale(const hermite_segment<double, 3>& s) {
+  double m = 0;
+  for (const auto& c : s.c) m = std::max(m, max_abs(c));
+  return m;
+}
+
+// Position and velocity continuous across every join the stream has kept.
+void expect_c1(const stream<double, 3>& s, const char* where) {
+  for (std::size_t i = 1; i < s.segments(); ++i) {
+    const auto& a = s.segment(i - 1);
+    const auto& b = s.segment(i);
+    const double S = std::max(seg_scale(a), seg_scale(b));
+    ASSERT_NEAR(a.t1(), b.t0, 1e-12 * std::max(1.0, std::fabs(b.t0))) << where;
+    EXPECT_LE(tpt::dist_inf(a.position_at(1), b.position_at(0)), 1e-12 * S) << where << " join " << i;
+    EXPECT_LE(tpt::dist_inf(a.velocity_at(1), b.velocity_at(0)), 1e-12 * S * std::max(a.inv_h, b.inv_h))
+        << where << " join " << i;
+  }
+}
+
+TEST(Stream, EqualsTheBatchCurve) {
+  std::mt19937_64 rng(tpt::g_seed + 10);
+  for (int it = 0; it < tpt::g_count; ++it)
+    for (const method& m : methods) {
+      SCOPED_TRACE(m.name);
+      const std::size_t n = 3 + rng() % 10;
+      const auto pts = tpt::random_points<double, 3>(rng, n);
+      std::vector<double> times(n);
+      for (std::size_t i = 0; i < n; ++i) times[i] = 0.5 * double(i) + 0.3 * std::sin(double(i * i));
+      auto o = options_of(m);
+      o.history = 64;
+      stream<double, 3> s(o);
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(push(s, pts[i], times[i]), status::ok);
+      const auto c = batch_of(m, pts, times).build();
+      EXPECT_EQ(s.latency_points(), m.rule == tangent_rule::three_point ? 0 : 1);
+      const double ready = s.ready_until();
+      EXPECT_NEAR(ready, c.knots()[n - 1 - std::size_t(s.latency_points())], 1e-12 * (1 + std::fabs(ready)));
+      for (int k = 0; k <= 200; ++k) {
+        const double t = c.domain_begin() + (ready - c.domain_begin()) * k / 200.0;
+        kinematics<double, 3> got;
+        ASSERT_EQ(s.peek(t, got), status::ok);
+        const auto want = c.kinematics_unchecked(t);
+        const auto& seg = c.segments()[c.locate(t).segment];
+        const double S = seg_scale(seg);
+        EXPECT_LE(tpt::dist_inf(got.position, want.position), 1e-12 * S) << t;
+        EXPECT_LE(tpt::dist_inf(got.velocity, want.velocity), 1e-12 * S * seg.inv_h) << t;
+      }
+    }
+}
+
+// Random push / sample / retarget sequences, with the clock sometimes ahead of the data.
+TEST(Stream, C1AcrossJoinsRetargetsAndLatePoints) {
+  std::mt19937_64 rng(tpt::g_seed + 11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int retargets = 0, late = 0;
+  for (int it = 0; it < tpt::g_count; ++it)
+    for (const method& m : methods) {
+      SCOPED_TRACE(std::string(m.name) + " iteration " + std::to_string(it));
+      auto o = options_of(m);
+      o.history = 64;
+      stream<double, 3> s(o);
+      double data_t = 0, clock = 0;
+      for (int step = 0; step < 40; ++step) {
+        const double r = u(rng);
+        if (r < 0.5 || s.pushed() < 3) {
+          data_t += 0.2 + u(rng);
+          P3 p = tpt::random_point<double, 3>(rng);
+          if (u(rng) < 0.1 && s.pushed() > 0) {  // repeated point
+            kinematics<double, 3> k;
+            s.peek(s.newest_knot(), k);
+            p = k.position;
+          }
+          const bool was_late = s.clock() > s.ready_until();
+          if (push(s, p, data_t) == status::ok && was_late) ++late;
+        } else if (r < 0.85) {
+          // the clock advances; sometimes past the ready end (a late point)
+          clock = std::max(clock, s.clock());
+          clock += (s.ready_until() - clock) * u(rng) + (u(rng) < 0.2 ? 0.5 : 0.0);
+          kinematics<double, 3> k;
+          ASSERT_EQ(s.sample(std::max(clock, s.domain_begin()), k), status::ok);
+          ASSERT_TRUE(all_finite(k.position) && all_finite(k.velocity));
+        } else {
+          const double lo = std::max(s.clock(), s.domain_begin());
+          const double at = lo + 0.3 * u(rng) * (std::max(s.ready_until(), lo) - lo);
+          data_t = std::max(data_t, at) + 0.5;
+          const P3 p = tpt::random_point<double, 3>(rng);
+          const status st = s.timed() ? s.retarget(p, at, data_t) : s.retarget(p, at);
+          if (st == status::ok) ++retargets;
+        }
+        expect_c1(s, "after a step");
+        if (HasFailure()) return;
+      }
+    }
+  // the sequences did exercise what they are meant to
+  EXPECT_GT(retargets, tpt::g_count);
+  EXPECT_GT(late, tpt::g_count);
+  std::printf("C1 sequences: %d retargets, %d late-point rejoins\n", retargets, late);
+}
+
+TEST(Stream, RetargetIsC1AndRepeatable) {
+  for (const method& m : methods) {
+    SCOPED_TRACE(m.name);
+    stream<double, 3> s(options_of(m));
+    const P3 pts[] = {{{0, 0, 0}}, {{1, 0, 0}}, {{2, 1, 0}}, {{3, 1, 1}}};
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(push(s, pts[i], i), status::ok);
+    const double k0 = s.segment(s.segments() - 1).t0, k1 = s.ready_until();
+    kinematics<double, 3> before, after;
+    double at = k0 + 0.3 * (k1 - k0);
+    for (int rep = 0; rep < 3; ++rep) {  // several times within one segment
+      ASSERT_EQ(s.sample(at, before), status::ok);
+      const P3 target{{2.0 + rep, -1.0, 0.5}};
+      ASSERT_EQ(s.timed() ? s.retarget(target, at, at + 1.0) : s.retarget(target, at), status::ok);
+      ASSERT_EQ(s.peek(at, after), status::ok);
+      EXPECT_LE(tpt::dist_inf(before.position, after.position), 1e-14);
+      EXPECT_LE(tpt::dist_inf(before.velocity, after.velocity), 1e-12);
+      if (m.rule == tangent_rule::catmull_rom) {
+        ASSERT_EQ(push(s, P3{{4, 0, 0}}, at + 2.0), status::ok);  // CR needs the point after the target
+      }
+      kinematics<double, 3> end;
+      ASSERT_EQ(s.peek(s.ready_until(), end), status::ok);
+      EXPECT_LE(tpt::dist_inf(end.position, target), 1e-12) << "reaches the new target";
+      expect_c1(s, "after retarget");
+      at = at + 0.25 * (s.ready_until() - at);
+    }
+    // rejected: before the clock, and past the current segment
+    EXPECT_EQ(s.timed() ? s.retarget(P3{{0, 0, 0}}, s.clock() - 0.1, 99.0) : s.retarget(P3{{0, 0, 0}}, s.clock() - 0.1),
+              status::out_of_domain);
+  }
+}
+
+TEST(Stream, LatePointExtrapolatesHoldsAndRejoins) {
+  for (const method& m : methods) {
+    SCOPED_TRACE(m.name);
+    auto o = options_of(m);
+    o.horizon = 0.5;
+    stream<double, 3> s(o);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(push(s, P3{{double(i), double(i % 2), 0}}, i), status::ok);
+    const double end = s.ready_until();
+    kinematics<double, 3> k0, k1, k2;
+    ASSERT_EQ(s.sample(end, k0), status::ok);
+    ASSERT_EQ(s.sample(end + 0.25, k1), status::ok);
+    EXPECT_GT(dot(k1.velocity, k0.velocity), 0.0) << "continues along the end tangent";
+    ASSERT_EQ(s.sample(end + 2.0, k2), status::ok);
+    EXPECT_EQ(k2.velocity, (P3{{0, 0, 0}})) << "holds after the horizon";
+    const auto hold = k2.position;
+    EXPECT_LE(tpt::dist_inf(hold, k0.position + 0.25 * k0.velocity), 1e-12) << "stops at P + m H / 2";
+    ASSERT_EQ(push(s, P3{{5, 0, 0}}, 10.0), status::ok);
+    if (m.rule == tangent_rule::catmull_rom) {
+      ASSERT_EQ(push(s, P3{{6, 1, 0}}, 11.0), status::ok);
+    }
+    kinematics<double, 3> again;
+    ASSERT_EQ(s.peek(end + 2.0, again), status::ok);
+    EXPECT_LE(tpt::dist_inf(again.position, hold), 1e-12) << "the past output is kept";
+    expect_c1(s, "after rejoin");
+  }
+}
+
+TEST(Stream, RejectsBadInputAndKeepsItsState) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  opts timed;
+  timed.knots = knot_rule::times;
+  stream<double, 3> s(timed);
+  kinematics<double, 3> k;
+  EXPECT_EQ(s.peek(0, k), status::not_ready);
+  ASSERT_EQ(s.push(P3{{0, 0, 0}}, 1.0), status::ok);
+  ASSERT_EQ(s.push(P3{{1, 0, 0}}, 2.0), status::ok);
+  EXPECT_EQ(s.push(P3{{1, 1, 0}}, 2.0), status::not_increasing);
+  EXPECT_EQ(s.push(P3{{1, 1, 0}}, 1.5), status::not_increasing);
+  EXPECT_EQ(s.push(P3{{nan, 1, 0}}, 3.0), status::not_finite);
+  EXPECT_EQ(s.push(P3{{1, 1, 0}}, nan), status::not_finite);
+  EXPECT_EQ(s.push(P3{{1, 1, 0}}), status::bad_parameter);
+  EXPECT_EQ(s.pushed(), 2u);
+  EXPECT_EQ(s.ready_until(), 2.0);
+  opts bad;
+  bad.beta = -1;
+  bad.knots = knot_rule::power;
+  EXPECT_THROW((stream<double, 3>{bad}), invalid_input);
+}
+
+struct snapshot {
+  std::size_t pushed, segments;
+  double ready, newest, clock;
+  std::vector<double> coeffs;
+  bool operator==(const snapshot& o) const {
+    return pushed == o.pushed && segments == o.segments && ready == o.ready && newest == o.newest &&
+           (clock == o.clock || (std::isinf(clock) && std::isinf(o.clock))) && coeffs == o.coeffs;
+  }
+};
+snapshot snap(const stream<double, 3>& s) {
+  snapshot n{s.pushed(), s.segments(), s.ready_until(), s.newest_knot(), s.clock(), {}};
+  for (std::size_t i = 0; i < s.segments(); ++i)
+    for (const auto& c : s.segment(i).c)
+      for (int j = 0; j < 3; ++j) n.coeffs.push_back(c[j]);
+  return n;
+}
+
+// Valid and invalid calls at random: no NaN, bounded output, rejected calls change nothing, and
+// after construction not one allocation.
+TEST(Stream, FuzzNoAllocationNoNaN) {
+  std::mt19937_64 rng(tpt::g_seed + 12);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const method& m : methods) {
+    SCOPED_TRACE(m.name);
+    stream<double, 3> s(options_of(m));
+    std::vector<snapshot> before_buf;
+    before_buf.reserve(4);
+    double data_t = 0, maxin = 1;
+    long rejected = 0, accepted = 0, bad_output = 0, changed_on_reject = 0;
+    snapshot before = snap(s);
+    before.coeffs.reserve(20000);
+    const int steps = 50 * tpt::g_count;
+    std::vector<snapshot> keep(1, before);
+    keep[0].coeffs.reserve(20000);
+    const long news0 = g_news.load();
+    long news_in_calls = 0;
+    for (int i = 0; i < steps; ++i) {
+      const double r = u(rng);
+      P3 p = tpt::random_point<double, 3>(rng);
+      maxin = std::max(maxin, max_abs(p));
+      if (u(rng) < 0.1) p[static_cast<int>(rng() % 3)] = nan;
+      double t = data_t + (u(rng) < 0.15 ? -0.5 : 0.1 + u(rng));
+      if (u(rng) < 0.05) t = nan;
+      // a snapshot of the state (allocation here is the test's, not the stream's)
+      const long a0 = g_news.load();
+      keep[0] = snap(s);
+      const long a1 = g_news.load();
+      status st;
+      if (r < 0.45) {
+        st = push(s, p, t);
+        if (st == status::ok) data_t = t;
+      } else if (r < 0.55) {
+        st = s.timed() ? s.push(p) : s.push(p, t);  // the wrong overload
+      } else if (r < 0.9) {
+        kinematics<double, 3> k;
+        const double at = s.domain_begin() + (u(rng) * 1.3) * (s.newest_knot() + 1 - s.domain_begin());
+        st = s.sample(at, k);
+        if (st == status::ok) {
+          const double scale = 50 * maxin;
+          if (!all_finite(k.position) || !all_finite(k.velocity) || !all_finite(k.acceleration) ||
+              max_abs(k.position) > scale)
+            ++bad_output;
+        }
+      } else {
+        const double at = s.clock() + (u(rng) - 0.2) * 0.5;
+        st = s.timed() ? s.retarget(p, at, t) : s.retarget(p, at);
+        if (st == status::ok && s.timed()) data_t = std::max(data_t, t);
+      }
+      const long a2 = g_news.load();
+      news_in_calls += a2 - a1;
+      (void)a0;
+      if (st == status::ok) {
+        ++accepted;
+      } else {
+        ++rejected;
+        if (!(snap(s) == keep[0])) ++changed_on_reject;
+      }
+      expect_c1(s, "fuzz");
+      if (HasFailure()) return;
+    }
+    (void)news0;
+    EXPECT_EQ(news_in_calls, 0) << "the stream allocated";
+    EXPECT_EQ(bad_output, 0);
+    EXPECT_EQ(changed_on_reject, 0);
+    EXPECT_GT(accepted, steps / 4);
+    EXPECT_GT(rejected, steps / 20);
+  }
+}
+}  // namespace
