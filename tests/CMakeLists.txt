@@ -26,8 +26,14 @@ endfunction()
 file(GLOB THREEPOINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
 threepoint_test(threepoint_tests ${THREEPOINT_TEST_SOURCES})
 add_test(NAME cpp.unit COMMAND threepoint_tests)
-# the property tests once more with a different seed and more cases
-add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=200)
+# the property tests once more with a different seed and more cases (fewer under the sanitizers,
+# which run them ten times slower)
+if(THREEPOINT_SANITIZE)
+  set(_tp_count 60)
+else()
+  set(_tp_count 200)
+endif()
+add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=${_tp_count})
 
 # Misuse must not compile: an integer scalar.
 add_executable(threepoint_compile_fail_int EXCLUDE_FROM_ALL compile_fail/int_scalar.cpp)

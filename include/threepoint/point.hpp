@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 namespace threepoint {
@@ -84,10 +85,13 @@ constexpr T max_abs(const point<T, N>& a) noexcept {
   return m;
 }
 
-// Euclidean length, scaled by the largest coordinate so that neither tiny nor huge
-// coordinates underflow or overflow in the squares.
+// Euclidean length. The plain sqrt(sum x^2) when the sum is a normal, finite number (the
+// common case, one branch); otherwise scaled by the largest coordinate so that neither tiny nor
+// huge coordinates underflow or overflow in the squares.
 template <class T, int N>
 inline T norm(const point<T, N>& a) noexcept {
+  const T s2 = dot(a, a);
+  if (s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max()) return std::sqrt(s2);
   const T m = max_abs(a);
   if (!(m > 0) || !std::isfinite(m)) return m;
   T s = 0;

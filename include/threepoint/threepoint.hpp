@@ -11,3 +11,4 @@
 #include "tangent_rules.hpp"
 #include "version.hpp"
 #include "stream.hpp"
+#include "oneshot.hpp"

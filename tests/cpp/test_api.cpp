@@ -219,3 +219,34 @@ TEST(Api, UserVectorTypes) {
 #endif
 }
 }  // namespace
+
+namespace {
+// One-shot evaluation (Table 1's setting) equals the curve on interior segments.
+TEST(Api, OneShotEqualsTheCurve) {
+  std::mt19937_64 rng(tpt::g_seed + 20);
+  for (int it = 0; it < tpt::g_count; ++it) {
+    const auto pts = tpt::random_points<double, 3>(rng, 6);
+    const double alpha = 0.25 + 0.01 * it, beta = 0.1 * (it % 15);
+    auto build = [&](tangent_rule rule, parameterization<double> p) {
+      spline<double, 3> g;
+      g.points = pts;
+      g.rule = rule;
+      g.param = p;
+      return g.build();
+    };
+    const auto tu = build(tangent_rule::three_point, parameterization<double>::uniform(alpha));
+    const auto tr = build(tangent_rule::three_point, parameterization<double>::power(beta));
+    const auto cu = build(tangent_rule::catmull_rom, parameterization<double>::uniform(alpha));
+    const auto cr = build(tangent_rule::catmull_rom, parameterization<double>::power(beta));
+    for (std::size_t r = 1; r + 2 < pts.size(); ++r)
+      for (double w = 0; w <= 1.0; w += 0.125) {
+        const double tol = 1e-12 * 20;
+        EXPECT_LE(tpt::dist_inf(three_point_at(pts[r - 1], pts[r], pts[r + 1], w, alpha), tu.segments()[r].position_at(w)), tol);
+        EXPECT_LE(tpt::dist_inf(three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], w, beta), tr.segments()[r].position_at(w)), tol);
+        EXPECT_LE(tpt::dist_inf(catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], w, alpha), cu.segments()[r].position_at(w)), tol);
+        EXPECT_LE(tpt::dist_inf(catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], w, beta),
+                                cr.segments()[r].position_at(w)), tol);
+      }
+  }
+}
+}  // namespace

@@ -1,0 +1,376 @@
+// threepoint C++ benchmarks: the paper's Table 1 (one-shot evaluation), batch sampling against the
+// machine's streaming-store bandwidth, growth with the number of points, and the stream's per-call
+// latency (mean, p99, worst). Prints tables and writes the figures as JSON (--json FILE) for
+// bench/report.py. `--quick` runs a small workload for development.
+#include <threepoint/threepoint.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if defined(__x86_64__) || defined(_M_X64)
+#include <immintrin.h>
+#include <x86intrin.h>
+#define THREEPOINT_X86 1
+#endif
+
+namespace {
+using namespace threepoint;
+using clk = std::chrono::steady_clock;
+
+struct settings {
+  bool quick = false;
+  std::size_t points = 1000000;  // Table 1: 1,000,000 control points
+  std::size_t per_segment = 100; // and 100 interpolated points per segment
+  int repeats = 3;
+  std::string json;
+};
+
+std::ostringstream g_json;  // the figures, one JSON object per line
+bool g_first = true;
+void record(const std::string& obj) {
+  g_json << (g_first ? "" : ",\n") << "  " << obj;
+  g_first = false;
+}
+
+double seconds_since(clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); }
+
+template <class T, int N>
+std::vector<point<T, N>> random_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-100.0, 100.0);
+  std::vector<point<T, N>> v(n);
+  for (auto& p : v)
+    for (int i = 0; i < N; ++i) p[i] = static_cast<T>(u(rng));
+  return v;
+}
+
+template <class F>
+double best_of(int repeats, F&& f) {
+  double best = 1e300;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = clk::now();
+    f();
+    best = std::min(best, seconds_since(t0));
+  }
+  return best;
+}
+
+volatile double g_sink = 0;  // keeps results alive
+
+const char* tname(float) { return "float"; }
+const char* tname(double) { return "double"; }
+
+// ---- 1. Table 1: one-shot evaluation -----------------------------------------------------------
+enum class method { uniform_cr, uniform_tps, centripetal_cr, recursive_tps };
+const char* method_name(method m) {
+  switch (m) {
+    case method::uniform_cr: return "uniform CR";
+    case method::uniform_tps: return "uniform TPS";
+    case method::centripetal_cr: return "centripetal CR";
+    case method::recursive_tps: return "recursive TPS";
+  }
+  return "";
+}
+int paper_percent(method m) {  // Table 1, relative to centripetal CR
+  switch (m) {
+    case method::uniform_cr: return 65;
+    case method::uniform_tps: return 45;
+    case method::centripetal_cr: return 100;
+    case method::recursive_tps: return 35;
+  }
+  return 0;
+}
+
+template <class T, int N>
+double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) {
+  const T step = T(1) / static_cast<T>(per), ab = T(0.5);
+  point<T, N> acc{};
+  for (std::size_t r = 1; r + 2 < pts.size(); ++r) {
+    for (std::size_t i = 0; i < per; ++i) {
+      const T u = static_cast<T>(i) * step;
+      point<T, N> f;
+      switch (m) {
+        case method::uniform_cr: f = catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab); break;
+        case method::uniform_tps: f = three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab); break;
+        case method::centripetal_cr: f = catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab); break;
+        case method::recursive_tps: f = three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab); break;
+      }
+      acc = acc + f;
+    }
+  }
+  return static_cast<double>(acc[0]);
+}
+
+template <class T, int N>
+void table1(const settings& s) {
+  const auto pts = random_points<T, N>(s.points, 1);
+  const double count = double(s.points - 3) * double(s.per_segment);
+  double secs[4];
+  const method all[4] = {method::uniform_cr, method::uniform_tps, method::centripetal_cr, method::recursive_tps};
+  for (int k = 0; k < 4; ++k)
+    secs[k] = best_of(s.repeats, [&] { g_sink = g_sink + one_shot<T, N>(all[k], pts, s.per_segment); });
+  std::printf("\nTable 1, one-shot evaluation (%s, %d-D): %zu control points x %zu per segment, alpha = beta = 0.5\n",
+              tname(T{}), N, s.points, s.per_segment);
+  std::printf("  %-16s %10s %14s %12s %8s\n", "method", "ns/point", "points/s", "vs centr. CR", "paper");
+  for (int k = 0; k < 4; ++k) {
+    const double ns = secs[k] / count * 1e9, ratio = secs[k] / secs[2];
+    std::printf("  %-16s %10.3f %14.3e %11.0f%% %7d%%\n", method_name(all[k]), ns, count / secs[k], 100 * ratio,
+                paper_percent(all[k]));
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "{\"kind\":\"table1\",\"scalar\":\"%s\",\"dim\":%d,\"method\":\"%s\",\"ns_per_point\":%.6g,"
+                  "\"ratio_to_centripetal_cr\":%.6g,\"paper_percent\":%d}",
+                  tname(T{}), N, method_name(all[k]), ns, ratio, paper_percent(all[k]));
+    record(buf);
+  }
+  const double r_tps = secs[3] / secs[2];
+  const bool order = secs[1] < secs[0];
+  std::printf("  target: recursive TPS <= 0.35 of centripetal CR: %.2f -> %s; uniform TPS below uniform CR: %s\n",
+              r_tps, r_tps <= 0.35 ? "MET" : "NOT MET", order ? "MET" : "NOT MET");
+}
+
+// ---- 2. batch sampling and the streaming-store bandwidth ------------------------------------------
+template <class T>
+double stream_store_seconds(T* out, std::size_t count, int repeats) {
+  return best_of(repeats, [&] {
+#ifdef THREEPOINT_X86
+    if constexpr (sizeof(T) == 8) {
+      const __m128d z = _mm_set1_pd(1.0);
+      double* o = reinterpret_cast<double*>(out);
+      std::size_t i = 0;
+      while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) & 15)) o[i++] = 1.0;
+      for (; i + 2 <= count; i += 2) _mm_stream_pd(o + i, z);
+      for (; i < count; ++i) o[i] = 1.0;
+    } else {
+      const __m128 z = _mm_set1_ps(1.0f);
+      float* o = reinterpret_cast<float*>(out);
+      std::size_t i = 0;
+      while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) & 15)) o[i++] = 1.0f;
+      for (; i + 4 <= count; i += 4) _mm_stream_ps(o + i, z);
+      for (; i < count; ++i) o[i] = 1.0f;
+    }
+    _mm_sfence();
+#else
+    std::fill(out, out + count, T(1));
+#endif
+  });
+}
+
+template <class T, int N>
+curve<T, N> build_curve(const std::vector<point<T, N>>& pts) {
+  spline<T, N> g;
+  g.points = pts;
+  g.rule = tangent_rule::three_point;
+  g.param = parameterization<T>::power(T(0.5));
+  return g.build();
+}
+
+template <class T, int N>
+void batch(const settings& s, std::vector<T>& buffer) {
+  const auto pts = random_points<T, N>(s.points, 2);
+  double build_s = 0;
+  curve<T, N> c;
+  build_s = best_of(1, [&] { c = build_curve(pts); });
+  const std::size_t count = c.sample_count(s.per_segment), values = count * N;
+  buffer.resize(std::max(buffer.size(), values));
+  const double stored = best_of(s.repeats, [&] { c.sample(s.per_segment, buffer.data(), values); });
+  // accumulate only: the same evaluation without the store
+  const double summed = best_of(s.repeats, [&] {
+    T acc = 0;
+    const T step = T(1) / static_cast<T>(s.per_segment);
+    for (const auto& seg : c.segments())
+      for (std::size_t i = 0; i < s.per_segment; ++i) {
+        const T w = static_cast<T>(i) * step;
+        for (int j = 0; j < N; ++j)
+          acc += seg.c[0].v[j] + w * (seg.c[1].v[j] + w * (seg.c[2].v[j] + w * seg.c[3].v[j]));
+      }
+    g_sink = g_sink + static_cast<double>(acc);
+  });
+  const double nt = stream_store_seconds(buffer.data(), values, s.repeats);
+  const double bytes = double(values) * sizeof(T);
+  const double frac = nt / stored;
+  std::printf("\nbatch sampling, recursive TPS (%s, %d-D): %zu points into %.0f MB (curve built in %.1f ms)\n", tname(T{}),
+              N, count, bytes / 1e6, build_s * 1e3);
+  std::printf("  stored      %8.3f ns/point  %7.2f GB/s\n", stored / count * 1e9, bytes / stored / 1e9);
+  std::printf("  accumulated %8.3f ns/point\n", summed / count * 1e9);
+  std::printf("  streaming store of the same bytes: %7.2f GB/s -> sampler at %.0f%% of it (target 80%%: %s)\n",
+              bytes / nt / 1e9, 100 * frac, frac >= 0.8 ? "MET" : "NOT MET");
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "{\"kind\":\"batch\",\"scalar\":\"%s\",\"dim\":%d,\"points\":%zu,\"stored_ns_per_point\":%.6g,"
+                "\"accumulated_ns_per_point\":%.6g,\"stored_gbps\":%.6g,\"stream_store_gbps\":%.6g,\"fraction\":%.6g}",
+                tname(T{}), N, count, stored / count * 1e9, summed / count * 1e9, bytes / stored / 1e9, bytes / nt / 1e9,
+                frac);
+  record(buf);
+}
+
+// ---- 3. growth with the number of control points -------------------------------------------------
+void growth(const settings& s, std::vector<double>& buffer) {
+  std::printf("\ngrowth: batch sampling, recursive TPS, double 3-D, 10 points per segment\n");
+  std::printf("  %12s %12s %12s\n", "points", "ns/point", "ms");
+  const std::size_t top = s.quick ? 100000 : 10000000;
+  for (std::size_t n = 1000; n <= top; n *= 10) {
+    const auto pts = random_points<double, 3>(n, 3);
+    const auto c = build_curve(pts);
+    const std::size_t count = c.sample_count(10), values = count * 3;
+    buffer.resize(std::max(buffer.size(), values));
+    const int reps = n <= 100000 ? 5 : s.repeats;
+    const double t = best_of(reps, [&] { c.sample(10, buffer.data(), values); });
+    std::printf("  %12zu %12.3f %12.3f\n", n, t / count * 1e9, t * 1e3);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "{\"kind\":\"growth\",\"points\":%zu,\"ns_per_point\":%.6g}", n, t / count * 1e9);
+    record(buf);
+  }
+}
+
+// ---- 4. the stream: per-call latency ------------------------------------------------------------
+#ifdef THREEPOINT_X86
+inline std::uint64_t ticks() noexcept {
+  unsigned aux;
+  return __rdtscp(&aux);
+}
+#else
+inline std::uint64_t ticks() noexcept {
+  return static_cast<std::uint64_t>(clk::now().time_since_epoch().count());
+}
+#endif
+
+double ns_per_tick() {
+  const auto t0 = clk::now();
+  const std::uint64_t k0 = ticks();
+  while (seconds_since(t0) < 0.05) {
+  }
+  return seconds_since(t0) * 1e9 / double(ticks() - k0);
+}
+
+struct latency {
+  double mean, p99, worst;
+};
+latency summarize(std::vector<std::uint64_t>& v, double nspt, double overhead) {
+  std::sort(v.begin(), v.end());
+  double sum = 0;
+  for (auto x : v) sum += double(x);
+  auto ns = [&](double t) { return std::max(0.0, (t - overhead) * nspt); };
+  return {ns(sum / double(v.size())), ns(double(v[v.size() * 99 / 100])), ns(double(v.back()))};
+}
+
+template <class T, int N>
+void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label) {
+  const std::size_t n = s.quick ? 20000 : 200000;
+  const auto pts = random_points<T, N>(n, 4);
+  std::vector<std::uint64_t> push_t(n), sample_t(n * 4);
+  stream_options<T, N> o;
+  o.rule = rule;
+  o.knots = knots;
+  stream<T, N> st(o);
+  const double nspt = ns_per_tick();
+  std::uint64_t overhead = ~std::uint64_t(0);
+  for (int i = 0; i < 1000; ++i) {
+    const std::uint64_t a = ticks(), b = ticks();
+    overhead = std::min(overhead, b - a);
+  }
+  kinematics<T, N> k{};
+  T acc = 0;
+  std::size_t ns = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t a = ticks();
+    if (knots == knot_rule::times) st.push(pts[i], static_cast<T>(i));
+    else st.push(pts[i]);
+    const std::uint64_t b = ticks();
+    push_t[i] = b - a;
+    if (st.segments() == 0) continue;
+    const auto& seg = st.segment(st.segments() - 1);
+    for (int j = 0; j < 4; ++j) {  // the clock moves along the newest final segment
+      const T t = seg.t0 + seg.h * static_cast<T>(j) / T(4);
+      const std::uint64_t c = ticks();
+      st.sample(t, k);
+      const std::uint64_t d = ticks();
+      sample_t[ns++] = d - c;
+      acc += k.position[0];
+    }
+  }
+  g_sink = g_sink + static_cast<double>(acc);
+  sample_t.resize(ns);
+  const latency p = summarize(push_t, nspt, double(overhead)), q = summarize(sample_t, nspt, double(overhead));
+  std::printf("  %-26s %-6s %d-D   push %7.1f %7.1f %8.1f    sample %7.1f %7.1f %8.1f\n", label, tname(T{}), N, p.mean,
+              p.p99, p.worst, q.mean, q.p99, q.worst);
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "{\"kind\":\"stream\",\"method\":\"%s\",\"scalar\":\"%s\",\"dim\":%d,\"push_mean\":%.4g,\"push_p99\":%.4g,"
+                "\"push_worst\":%.4g,\"sample_mean\":%.4g,\"sample_p99\":%.4g,\"sample_worst\":%.4g}",
+                label, tname(T{}), N, p.mean, p.p99, p.worst, q.mean, q.p99, q.worst);
+  record(buf);
+}
+
+void streaming_all(const settings& s) {
+  std::printf("\nstream, ns per call (timer overhead subtracted): mean, p99, worst\n");
+  std::printf("  %-26s %-6s %-5s %26s %30s\n", "method", "scalar", "dim", "push: mean p99 worst", "sample: mean p99 worst");
+  streaming<double, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
+  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
+  streaming<float, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
+  streaming<float, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
+  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::times, "TPS timestamps");
+  streaming<double, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR");
+  streaming<float, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR");
+  std::printf("  targets: sample p99 < 20 ns, push < 100 ns (see the JSON for each row)\n");
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  settings s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") {
+      s.quick = true;
+      s.points = 100000;
+      s.repeats = 1;
+    } else if (a == "--json" && i + 1 < argc) {
+      s.json = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE]\n");
+      return 2;
+    }
+  }
+  const std::string cpu = cpu_model();
+  std::printf("threepoint %s benchmarks%s\n  cpu: %s\n  compiler: %s, flags %s\n", version_string,
+              s.quick ? " (quick)" : "", cpu.c_str(), THREEPOINT_BENCH_COMPILER, THREEPOINT_BENCH_FLAGS);
+  record("{\"kind\":\"machine\",\"cpu\":\"" + cpu + "\",\"compiler\":\"" THREEPOINT_BENCH_COMPILER "\",\"flags\":\"" THREEPOINT_BENCH_FLAGS
+         "\",\"quick\":" + (s.quick ? "true" : "false") + "}");
+  table1<double, 2>(s);
+  table1<double, 3>(s);
+  table1<float, 2>(s);
+  table1<float, 3>(s);
+  std::vector<double> dbuf;
+  std::vector<float> fbuf;
+  batch<double, 2>(s, dbuf);
+  batch<double, 3>(s, dbuf);
+  batch<float, 2>(s, fbuf);
+  batch<float, 3>(s, fbuf);
+  fbuf = {};
+  growth(s, dbuf);
+  dbuf = {};
+  streaming_all(s);
+  if (!s.json.empty()) {
+    std::ofstream f(s.json);
+    f << "[\n" << g_json.str() << "\n]\n";
+    std::printf("\nfigures written to %s\n", s.json.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,101 @@
+// One-shot evaluation: one point of segment r straight from its control points, with no
+// per-segment state. This is the setting of the paper's Table 1, and a game's, which evaluates each
+// entity once per frame. Interior segments only (the end conditions need the curve); a coincident
+// neighbour under the power rule gives a zero tangent (the limit for beta < 1, ERRATA E).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "knot_rules.hpp"
+#include "tangent_rules.hpp"
+
+namespace threepoint {
+namespace detail {
+// F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
+template <class T, int N>
+point<T, N> hermite_point(const point<T, N>& p0, const point<T, N>& d, const point<T, N>& a, const point<T, N>& b,
+                          T w) noexcept {
+  const T w2 = w * w, omw = T(1) - w;
+  const T h10 = w * omw * omw, h11 = w2 * (w - T(1)), h01 = w2 * (T(3) - T(2) * w);
+  point<T, N> f{};
+  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + h10 * a.v[i] + h11 * b.v[i] + h01 * d.v[i];
+  return f;
+}
+// s = ||D||^beta (eq. 7) from the squared length, without the norm's square root where it can:
+// beta = 0.5 is sqrt(sqrt(D.D)). Falls back to the scaled norm when D.D is not a normal number.
+template <class T, int N>
+T knot_length(const point<T, N>& d, T beta) noexcept {
+  const T dd = dot(d, d);
+  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max())) {
+    T h = 0;
+    power_interval(d, beta, h);
+    return h;
+  }
+  if (beta == T(0.5)) return std::sqrt(std::sqrt(dd));
+  if (beta == T(1)) return std::sqrt(dd);
+  if (beta == T(0)) return T(1);
+  return std::pow(dd, beta / T(2));
+}
+}  // namespace detail
+
+// Uniform TPS, eq. (2): alpha u (u-1)^2 D_{r,r-1} + alpha u^2 (u-1) D_{r+1,r} + u^2 (3-2u) D_{r+1,r} + P_r.
+template <class T, int N>
+point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, T u, T alpha) noexcept {
+  const point<T, N> d = p1 - p0;
+  return detail::hermite_point(p0, d, alpha * (p0 - pm), alpha * d, u);
+}
+
+// Recursive TPS (sect. 3, appendix 7.2.1 with ERRATA A3): the start tangent D_{r,r-1} / s_{r-1}
+// scaled to the segment, s_r / s_{r-1} D_{r,r-1}; w = v / s_r in [0, 1].
+template <class T, int N>
+point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, T w,
+                                     T beta) noexcept {
+  const point<T, N> d0 = p0 - pm, d = p1 - p0;
+  // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
+  const T dd0 = dot(d0, d0), dd1 = dot(d, d);
+  T k;
+  if (dd0 >= std::numeric_limits<T>::min() && dd1 >= std::numeric_limits<T>::min() &&
+      dd0 <= std::numeric_limits<T>::max() && dd1 <= std::numeric_limits<T>::max()) {
+    const T ratio = dd1 / dd0;
+    k = beta == T(0.5) ? std::sqrt(std::sqrt(ratio)) : beta == T(1) ? std::sqrt(ratio) : std::pow(ratio, beta / T(2));
+  } else {
+    const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta);
+    k = s0 > 0 ? s1 / s0 : T(0);
+  }
+  return detail::hermite_point(p0, d, k * d0, d, w);
+}
+
+// Uniform CR, eq. (3): alpha u (u-1)^2 D_{r+1,r-1} + alpha u^2 (u-1) D_{r+2,r} + u^2 (3-2u) D_{r+1,r} + P_r.
+template <class T, int N>
+point<T, N> catmull_rom_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, const point<T, N>& p2,
+                           T u, T alpha) noexcept {
+  return detail::hermite_point(p0, p1 - p0, alpha * (p1 - pm), alpha * (p2 - p0), u);
+}
+
+// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
+// scaled to the segment; w = v / s_r in [0, 1].
+template <class T, int N>
+point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
+                                     const point<T, N>& p2, T w, T beta) noexcept {
+  const point<T, N> d0 = p0 - pm, d = p1 - p0, d2 = p2 - p1;
+  const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta), s2 = detail::knot_length(d2, beta);
+  if (!(s1 > 0)) return p0;  // a skipped segment
+  if (!(s0 > 0) || !(s2 > 0)) {  // a coincident neighbour: look through it as the curve does
+    const chord_quotient<T, N> q0 = make_quotient(d0, s0), q1 = make_quotient(d, s1), q2 = make_quotient(d2, s2);
+    const chord_quotient<T, N> a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
+    return detail::hermite_point(p0, d, s1 * catmull_rom_tangent(a, q1, T(1)), s1 * catmull_rom_tangent(q1, b, T(1)), w);
+  }
+  // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
+  // (s2 D1 + s1^2/s2 D2)/(s1+s2)
+  const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
+  const T a0 = s1 * s1 / s0 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = s1 * s1 / s2 * i12;
+  point<T, N> a{}, b{};
+  for (int i = 0; i < N; ++i) {
+    a.v[i] = a0 * d0.v[i] + a1 * d.v[i];
+    b.v[i] = b1 * d.v[i] + b2 * d2.v[i];
+  }
+  return detail::hermite_point(p0, d, a, b, w);
+}
+
+}  // namespace threepoint
