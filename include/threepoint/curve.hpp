@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -12,6 +13,10 @@
 #include "segment.hpp"
 #include "status.hpp"
 #include "tangent_rules.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace threepoint {
 
@@ -115,8 +120,13 @@ class curve {
     if (per_segment == 0 || derivative < 0 || derivative > 2) return status::bad_parameter;
     if (out == nullptr || out_size < sample_count(per_segment) * std::size_t(N)) return status::size_mismatch;
     const T step = T(1) / static_cast<T>(per_segment);
-    for (std::size_t r = 0; r < segments_.size(); ++r)
-      sample_segment(segments_[r], per_segment, step, derivative, out + r * per_segment * N);
+#if defined(__SSE2__)
+    if (sample_count(per_segment) * N * sizeof(T) >= streaming_store_bytes && sizeof(T) <= 8) {
+      sample_streaming(per_segment, step, derivative, out);
+    } else
+#endif
+      for (std::size_t r = 0; r < segments_.size(); ++r)
+        sample_segment(segments_[r], 0, per_segment, step, derivative, out + r * per_segment * N);
     const point_type last = segments_[last_].derivative_at(segments_[last_].skipped() ? T(0) : T(1), derivative);
     T* tail = out + segments_.size() * per_segment * N;
     for (int i = 0; i < N; ++i) tail[i] = last.v[i];
@@ -141,7 +151,50 @@ class curve {
 
   // Horner over the samples of one segment; the loop over i has no dependence between
   // iterations, so the compiler vectorises it.
-  static void sample_segment(const segment_type& s, std::size_t count, T step, int derivative, T* out) noexcept {
+  // Outputs at least this large (far beyond the caches) are written with non-temporal stores
+  // through a small tile, which saves the read-for-ownership of every output cache line.
+  static constexpr std::size_t streaming_store_bytes = std::size_t(16) << 20;
+
+#if defined(__SSE2__)
+  void sample_streaming(std::size_t per_segment, T step, int derivative, T* out) const noexcept {
+    constexpr std::size_t cap = 4096 / sizeof(T);  // values per tile
+    alignas(64) T tile[cap];
+    std::size_t fill = 0;
+    T* dst = out;
+    for (const segment_type& s : segments_) {
+      for (std::size_t i0 = 0; i0 < per_segment;) {
+        std::size_t k = per_segment - i0;
+        const std::size_t room = (cap - fill) / N;
+        if (k > room) k = room;
+        if (k == 0) {
+          dst = stream_copy(dst, tile, fill);
+          fill = 0;
+          continue;
+        }
+        sample_segment(s, i0, k, step, derivative, tile + fill);
+        fill += k * N;
+        i0 += k;
+      }
+    }
+    stream_copy(dst, tile, fill);
+    _mm_sfence();
+  }
+  // Copy n values to dst with non-temporal stores where dst is 16-byte aligned; returns dst + n.
+  static T* stream_copy(T* dst, const T* src, std::size_t n) noexcept {
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = src[i];
+    if constexpr (sizeof(T) == 8) {
+      for (; i + 2 <= n; i += 2) _mm_stream_pd(reinterpret_cast<double*>(dst + i), _mm_loadu_pd(reinterpret_cast<const double*>(src + i)));
+    } else if constexpr (sizeof(T) == 4) {
+      for (; i + 4 <= n; i += 4) _mm_stream_ps(reinterpret_cast<float*>(dst + i), _mm_loadu_ps(reinterpret_cast<const float*>(src + i)));
+    }
+    for (; i < n; ++i) dst[i] = src[i];
+    return dst + n;
+  }
+#endif
+
+  static void sample_segment(const segment_type& s, std::size_t i0, std::size_t count, T step, int derivative,
+                             T* out) noexcept {
     T k0[N], k1[N], k2[N], k3[N];
     const T ih = s.inv_h, ih2 = s.inv_h * s.inv_h;
     for (int j = 0; j < N; ++j) {
@@ -154,7 +207,7 @@ class curve {
       }
     }
     for (std::size_t i = 0; i < count; ++i) {
-      const T w = static_cast<T>(i) * step;
+      const T w = static_cast<T>(i0 + i) * step;
       for (int j = 0; j < N; ++j) out[i * N + j] = k0[j] + w * (k1[j] + w * (k2[j] + w * k3[j]));
     }
   }

@@ -250,3 +250,27 @@ TEST(Api, OneShotEqualsTheCurve) {
   }
 }
 }  // namespace
+
+namespace {
+// Outputs beyond curve::streaming_store_bytes take the non-temporal path: same values.
+TEST(Api, LargeSampleUsesTheSameValues) {
+  std::mt19937_64 rng(tpt::g_seed + 21);
+  spline<double, 3> g;
+  g.points = tpt::random_points<double, 3>(rng, 8001);
+  g.param = parameterization<double>::power(0.5);
+  const auto c = g.build();
+  const std::size_t per = 97;  // odd, so tiles and segments do not line up
+  std::vector<double> buf(c.sample_count(per) * 3 + 1);
+  ASSERT_GE((buf.size() - 1) * sizeof(double), std::size_t(16) << 20);
+  // an odd offset: the destination is not 16-byte aligned
+  ASSERT_EQ(c.sample(per, buf.data() + 1, buf.size() - 1), status::ok);
+  std::uniform_int_distribution<std::size_t> pick(0, c.sample_count(per) - 2);
+  for (int k = 0; k < 2000; ++k) {
+    const std::size_t i = pick(rng), r = i / per, j = i % per;
+    const auto want = c.segments()[r].position_at(double(j) / double(per));
+    for (int d = 0; d < 3; ++d) ASSERT_NEAR(buf[1 + i * 3 + d], want[d], 1e-12 * (1 + std::fabs(want[d]))) << i;
+  }
+  const auto last = c.evaluate(c.domain_end());
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(buf[buf.size() - 3 + d], last[d], 1e-12 * (1 + std::fabs(last[d])));
+}
+}  // namespace
