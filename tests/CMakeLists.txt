@@ -51,6 +51,10 @@ if(NOT THREEPOINT_SANITIZE)
   add_test(NAME reference.vectors_reproduce
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${THREEPOINT_PYTHON} -DROOT=${PROJECT_SOURCE_DIR}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vectors-regen -P ${CMAKE_CURRENT_SOURCE_DIR}/regen_vectors.cmake)
+  # The README's C++ examples compile and run.
+  add_test(NAME docs.readme_cpp
+           COMMAND ${THREEPOINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippets.py ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
   # A consumer project outside the tree, each way of using the library.
   foreach(mode find_package add_subdirectory fetchcontent)
     add_test(NAME consumer.${mode}
