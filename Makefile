@@ -5,7 +5,7 @@ BUILD ?= build
 VENV  := .venv
 PY    := $(VENV)/bin/python
 
-.PHONY: all setup build test test-cpp test-sanitize test-python test-js demo bench web clean
+.PHONY: all setup build test test-cpp test-sanitize test-python test-js demo bench bench-quick web clean
 
 all: build
 
@@ -50,8 +50,12 @@ demo:
 	  $(VENV)/bin/threepoint demo --out out; \
 	else $(MAKE) build && $(BUILD)/examples/cpp/01_quickstart && $(BUILD)/examples/cpp/02_robot_retarget; fi
 
-bench: build
-	$(BUILD)/bench/threepoint_bench
+# The benchmark suite (not part of the tests): Table 1, bandwidth, stream latency, peers.
+bench:
+	bench/run.sh
+
+bench-quick:
+	bench/run.sh --quick
 
 web:
 	scripts/setup.sh js && cd js && npm run dev
