@@ -59,6 +59,14 @@ T bisect(const T (&k)[4], T lo, T hi) noexcept {
 
 }  // namespace detail
 
+// Distance of F(w) from the chord line (from P_r if the chord is zero; 0 for a skipped segment).
+template <class T, int N>
+T chord_distance(const hermite_segment<T, N>& s, T w) noexcept {
+  if (s.skipped()) return T(0);
+  const point<T, N>& d = s.chord();
+  return detail::chord_distance(detail::perpendicular(s.start_tangent_w(), d), detail::perpendicular(s.end_tangent_w(), d), w);
+}
+
 // Exact maximum of the chord distance of a Hermite segment. With g(w) = |(1-w) A - w B|^2
 // = g0 + g1 w + g2 w^2, d^2 = w^2 (1-w)^2 g; its interior critical points solve
 // -6 g2 w^3 + (4 g2 - 5 g1) w^2 + (3 g1 - 4 g0) w + 2 g0 = 0, isolated between the roots of the

@@ -78,9 +78,15 @@ class curve {
     return segments_[loc.segment].kinematics_at(loc.w);
   }
   // Clamped: t is clamped into the domain (a NaN t gives the domain start).
+  T clamp(T t) const noexcept {
+    if (!(t > domain_begin())) return domain_begin();
+    if (t > domain_end()) return domain_end();
+    return t;
+  }
   point_type evaluate_clamped(T t, int derivative = 0) const noexcept {
     return evaluate_unchecked(clamp(t), derivative);
   }
+  kinematics<T, N> kinematics_clamped(T t) const noexcept { return kinematics_unchecked(clamp(t)); }
   // Checked, for the real-time path: no exception, a status.
   status try_evaluate(T t, int derivative, point_type& out) const noexcept {
     if (segments_.empty()) return status::too_few_points;
@@ -133,6 +139,26 @@ class curve {
     return status::ok;
   }
 
+  // The parameters sample() uses, t = t0 + (i / per_segment) h, then the domain end: out must hold
+  // sample_count(per_segment) values.
+  status sample_parameters(std::size_t per_segment, T* out, std::size_t out_size) const noexcept {
+    if (segments_.empty()) return status::too_few_points;
+    if (per_segment == 0) return status::bad_parameter;
+    if (out == nullptr || out_size < sample_count(per_segment)) return status::size_mismatch;
+    const T step = T(1) / static_cast<T>(per_segment);
+    std::size_t k = 0;
+    for (const segment_type& s : segments_)
+      for (std::size_t i = 0; i < per_segment; ++i) out[k++] = s.t0 + static_cast<T>(i) * step * s.h;
+    out[k] = domain_end();
+    return status::ok;
+  }
+
+  // Distance of F(t) from the chord line of the segment t belongs to (docs/math.md sect. 2).
+  T chord_distance_at(T t) const noexcept {
+    const location loc = locate(t);
+    return threepoint::chord_distance(segments_[loc.segment], loc.w);
+  }
+
   // Per segment, exact (docs/math.md sect. 2): the closed form at w = 1/3 for TPS (eq. 4, 10),
   // the exact maximum for CR.
   chord_deviation<T> max_chord_deviation(std::size_t r) const {
@@ -143,11 +169,6 @@ class curve {
   bool loop_free(std::size_t r) const { return loop_free_.at(r) != 0; }
 
  private:
-  T clamp(T t) const noexcept {
-    if (!(t > domain_begin())) return domain_begin();
-    if (t > domain_end()) return domain_end();
-    return t;
-  }
 
   // Horner over the samples of one segment; the loop over i has no dependence between
   // iterations, so the compiler vectorises it.
@@ -196,14 +217,14 @@ class curve {
   static void sample_segment(const segment_type& s, std::size_t i0, std::size_t count, T step, int derivative,
                              T* out) noexcept {
     T k0[N], k1[N], k2[N], k3[N];
-    const T ih = s.inv_h, ih2 = s.inv_h * s.inv_h;
+    const T ih = s.inv_h;
     for (int j = 0; j < N; ++j) {
       if (derivative == 0) {
         k0[j] = s.c[0].v[j]; k1[j] = s.c[1].v[j]; k2[j] = s.c[2].v[j]; k3[j] = s.c[3].v[j];
       } else if (derivative == 1) {
         k0[j] = s.c[1].v[j] * ih; k1[j] = T(2) * s.c[2].v[j] * ih; k2[j] = T(3) * s.c[3].v[j] * ih; k3[j] = 0;
       } else {
-        k0[j] = T(2) * s.c[2].v[j] * ih2; k1[j] = T(6) * s.c[3].v[j] * ih2; k2[j] = 0; k3[j] = 0;
+        k0[j] = (T(2) * s.c[2].v[j] * ih) * ih; k1[j] = (T(6) * s.c[3].v[j] * ih) * ih; k2[j] = 0; k3[j] = 0;
       }
     }
     for (std::size_t i = 0; i < count; ++i) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "point.hpp"
 #include "status.hpp"
@@ -39,7 +40,8 @@ inline status power_interval(const point<T, N>& d, T beta, T& h) noexcept {
     h = std::pow(len, beta);
   }
   if (!std::isfinite(h)) return status::bad_parameter;
-  if (!(h > 0) && len > 0) return status::bad_parameter;
+  // a positive length whose interval is zero or subnormal: 1/h would overflow
+  if (len > 0 && !(h >= std::numeric_limits<T>::min())) return status::bad_parameter;
   return status::ok;
 }
 

@@ -1,6 +1,8 @@
 // One cubic Hermite segment: the common form of every method in the paper (docs/math.md, sect. 1).
 #pragma once
 
+#include <limits>
+
 #include "point.hpp"
 
 namespace threepoint {
@@ -34,11 +36,13 @@ struct hermite_segment {
     s.t0 = t0;
     s.h = h;
     s.d = p1 - p0;
-    if (!(h > 0)) {  // skipped: the constant p0
+    const T inv = T(1) / h;
+    if (!(h > 0) || !(inv <= std::numeric_limits<T>::max())) {  // skipped (also a subnormal h): the constant p0
+      s.h = 0;
       s.c[0] = p0;
       return s;
     }
-    s.inv_h = T(1) / h;
+    s.inv_h = inv;
     const point<T, N>& d = s.d;
     const point<T, N> a = h * m0;
     const point<T, N> b = h * m1;
@@ -70,8 +74,8 @@ struct hermite_segment {
   }
   point<T, N> acceleration_at(T w) const noexcept {
     point<T, N> p{};
-    const T s = inv_h * inv_h;
-    for (int i = 0; i < N; ++i) p.v[i] = (T(2) * c[2].v[i] + T(6) * w * c[3].v[i]) * s;
+    // divided by h twice, not by h^2, which would overflow for h < sqrt(min normal)
+    for (int i = 0; i < N; ++i) p.v[i] = ((T(2) * c[2].v[i] + T(6) * w * c[3].v[i]) * inv_h) * inv_h;
     return p;
   }
   // derivative 0, 1 or 2 (anything else gives zero: every higher derivative but the third is 0)

@@ -78,8 +78,10 @@ class stream {
       T hp = 0;
       const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
       if (s != status::ok) return s;
+      const chord_quotient<T, N> qp = make_quotient(pp_ - from, hp);
+      if (!all_finite(qp.q)) return status::bad_parameter;
       commit_tail(clock_);
-      qp_ = make_quotient(pp_ - from, hp);
+      qp_ = qp;
       if (!qp_.present) {
         has_pending_ = false;
         return status::ok;
@@ -390,7 +392,7 @@ class stream {
       if (cur.t0 < at && !cur.skipped()) {
         const kinematics<T, N> a = cur.kinematics_at(0);
         cur = segment_type::make(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
-        count_ = i + 1;
+        count_ = cur.skipped() ? i : i + 1;  // a piece too short to carry a tangent is dropped
       } else {
         count_ = i;  // `at` is the start of that segment: drop it
       }

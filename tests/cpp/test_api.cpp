@@ -274,3 +274,25 @@ TEST(Api, LargeSampleUsesTheSameValues) {
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(buf[buf.size() - 3 + d], last[d], 1e-12 * (1 + std::fabs(last[d])));
 }
 }  // namespace
+
+namespace {
+// Regression: the second derivative of a segment shorter than sqrt(min normal) overflowed (1/h^2).
+TEST(Api, AccelerationOfTinySegmentsIsFinite) {
+  spline<double, 2> g;
+  g.points = {{{0, 0}}, {{1e-160, 0}}, {{2e-160, 1e-160}}, {{3e-160, 0}}};
+  g.param = parameterization<double>::chordal();
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
+    g.rule = rule;
+    const auto c = g.build();
+    std::vector<double> buf(c.sample_count(8) * 2);
+    ASSERT_EQ(c.sample(8, buf.data(), buf.size(), 2), status::ok);
+    for (double x : buf) EXPECT_TRUE(std::isfinite(x));
+    for (double s = 0; s <= 1; s += 0.05) EXPECT_TRUE(all_finite(c.evaluate(s * c.domain_end(), 2)));
+    EXPECT_GT(max_abs(c.evaluate(0.5 * c.domain_end(), 2)), 1e100);  // large, and finite
+  }
+  // and an interval that would be subnormal is refused, not turned into infinities
+  g.points = {{{0, 0}}, {{1e-200, 0}}, {{1, 1}}};
+  g.param = parameterization<double>::power(2.0);
+  EXPECT_THROW(g.build(), invalid_input);
+}
+}  // namespace

@@ -333,3 +333,23 @@ TEST(Stream, FuzzNoAllocationNoNaN) {
   }
 }
 }  // namespace
+
+namespace {
+// Regression: a retarget a subnormal step after a segment start left a segment with 1/h = inf.
+TEST(Stream, SubnormalTruncationStaysFinite) {
+  opts o;
+  o.rule = tangent_rule::catmull_rom;
+  o.knots = knot_rule::power;
+  stream<double, 3> s(o);
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(s.push(P3{{0, 0, 0}}), status::ok);
+  ASSERT_EQ(s.retarget(P3{{0, 0, 0.03}}, 0.0), status::ok);
+  ASSERT_EQ(s.push(P3{{0, 0, 0}}), status::ok);
+  ASSERT_EQ(s.retarget(P3{{0, 0, 0}}, 5e-324), status::ok);
+  for (double t : {s.domain_begin(), 1e-300, 0.1, 1.0}) {
+    kinematics<double, 3> k;
+    ASSERT_EQ(s.peek(t, k), status::ok) << t;
+    EXPECT_TRUE(all_finite(k.position) && all_finite(k.velocity) && all_finite(k.acceleration)) << t;
+  }
+  for (std::size_t i = 0; i < s.segments(); ++i) EXPECT_TRUE(std::isfinite(s.segment(i).inv_h));
+}
+}  // namespace

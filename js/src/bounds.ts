@@ -1,0 +1,121 @@
+// Per-segment analytic bounds (bounds.hpp): the maximum distance from the chord (paper eq. 4 /
+// eq. 10, ERRATA A10, B5); the loop-freedom guarantee is decided by the generator (spline.ts).
+import { dot, maxAbs, norm, scale, type Point } from './point.js';
+import { type HermiteSegment } from './segment.js';
+
+export interface ChordDeviation {
+  distance: number; // max over w in [0, 1] of the distance of F(w) from the chord line
+  w: number; // local parameter where it is attained
+}
+
+// Component of x perpendicular to d (x itself if d == 0), written into out.
+export function perpendicular(x: Point, d: Point, out: Point): Point {
+  const N = out.length;
+  const dd = dot(d, d, N);
+  if (!(dd > 0)) {
+    out.set(x);
+    return out;
+  }
+  const s = dot(x, d, N) / dd;
+  for (let i = 0; i < N; ++i) out[i] = x[i]! - s * d[i]!;
+  return out;
+}
+
+// Distance of F(w) from the chord, from the perpendicular tangent parts A = (h m0)_perp,
+// B = (h m1)_perp: F - P_r - y D = w (1-w) ((1-w) A - w B) (docs/math.md sect. 2).
+export function chordDistance(a: Point, b: Point, w: number, scratch: Point): number {
+  const N = a.length;
+  for (let i = 0; i < N; ++i) scratch[i] = (1 - w) * a[i]! - w * b[i]!;
+  return w * (1 - w) * norm(scratch, N);
+}
+
+type Cubic = readonly [number, number, number, number];
+
+export function cubic(k: Cubic, w: number): number {
+  return k[0] + w * (k[1] + w * (k[2] + w * k[3]));
+}
+
+// Root of the cubic in [lo, hi] where it changes sign, by bisection to the last bit
+// (bounded: at most 200 halvings).
+export function bisect(k: Cubic, lo: number, hi: number): number {
+  let flo = cubic(k, lo);
+  for (let it = 0; it < 200; ++it) {
+    const mid = lo + (hi - lo) / 2;
+    if (!(mid > lo && mid < hi)) break;
+    const fm = cubic(k, mid);
+    if ((fm < 0) === (flo < 0)) {
+      lo = mid;
+      flo = fm;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo + (hi - lo) / 2;
+}
+
+// Exact maximum of the chord distance of a Hermite segment. With g(w) = |(1-w) A - w B|^2
+// = g0 + g1 w + g2 w^2, d^2 = w^2 (1-w)^2 g; its interior critical points solve
+// -6 g2 w^3 + (4 g2 - 5 g1) w^2 + (3 g1 - 4 g0) w + 2 g0 = 0, isolated between the roots of the
+// derivative and solved by bisection (no sampling).
+export function maxChordDeviation(s: HermiteSegment): ChordDeviation {
+  const best: ChordDeviation = { distance: 0, w: 0 };
+  if (s.skipped()) return best;
+  const N = s.dim;
+  const d = s.chord();
+  const a = perpendicular(s.startTangentW(), d, new Float64Array(N));
+  const b = perpendicular(s.endTangentW(), d, new Float64Array(N));
+  // Scale A and B to unit size first, so that the squares neither overflow nor underflow.
+  const sc = maxAbs(a, N) > maxAbs(b, N) ? maxAbs(a, N) : maxAbs(b, N);
+  if (!(sc > 0)) return best;
+  const as = scale(1 / sc, a, new Float64Array(N)), bs = scale(1 / sc, b, new Float64Array(N));
+  const aa = dot(as, as, N), ab = dot(as, bs, N), bb = dot(bs, bs, N);
+  const g0 = aa, g1 = -2 * (aa + ab), g2 = aa + 2 * ab + bb;
+  const k: Cubic = [2 * g0, 3 * g1 - 4 * g0, 4 * g2 - 5 * g1, -6 * g2];
+  // split [0, 1] at the real roots of the derivative k1 + 2 k2 w + 3 k3 w^2
+  const cuts = [0, 0, 0, 1];
+  let ncuts = 1;
+  const qa = 3 * k[3], qb = 2 * k[2], qc = k[1];
+  if (qa !== 0) {
+    const disc = qb * qb - 4 * qa * qc;
+    if (disc >= 0) {
+      const sq = Math.sqrt(disc);
+      // numerically stable pair of roots
+      const qq = -(qb + (qb < 0 ? -sq : sq)) / 2;
+      let r1 = qq / qa, r2 = qq !== 0 ? qc / qq : r1;
+      if (r1 > r2) [r1, r2] = [r2, r1];
+      if (r1 > 0 && r1 < 1) cuts[ncuts++] = r1;
+      if (r2 > 0 && r2 < 1 && r2 !== r1) cuts[ncuts++] = r2;
+    }
+  } else if (qb !== 0) {
+    const r = -qc / qb;
+    if (r > 0 && r < 1) cuts[ncuts++] = r;
+  }
+  cuts[ncuts++] = 1;
+  const scratch = new Float64Array(N);
+  const consider = (w: number): void => {
+    const dist = sc * chordDistance(as, bs, w, scratch);
+    if (dist > best.distance) {
+      best.distance = dist;
+      best.w = w;
+    }
+  };
+  for (let i = 0; i + 1 < ncuts; ++i) {
+    const lo = cuts[i]!, hi = cuts[i + 1]!;
+    const flo = cubic(k, lo), fhi = cubic(k, hi);
+    if (flo === 0) consider(lo);
+    if ((flo < 0) !== (fhi < 0) && fhi !== 0) consider(bisect(k, lo, hi));
+    if (fhi === 0) consider(hi);
+  }
+  return best;
+}
+
+// TPS closed form: the end tangent is parallel to the chord, so B = 0 and the maximum is at
+// w = 1/3 with (4/27) |A| (eq. 4 / eq. 10, ERRATA A2, A10, B5).
+export function threePointChordDeviation(s: HermiteSegment): ChordDeviation {
+  const r: ChordDeviation = { distance: 0, w: 0 };
+  if (s.skipped()) return r;
+  const a = perpendicular(s.startTangentW(), s.chord(), new Float64Array(s.dim));
+  r.distance = (4 / 27) * norm(a, s.dim);
+  r.w = 1 / 3;
+  return r;
+}

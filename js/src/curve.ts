@@ -1,0 +1,208 @@
+// The evaluated curve: knots plus Hermite segments (curve.hpp). Built by a generator (spline.ts),
+// evaluated in Horner form; knows nothing about how its tangents were chosen except for the bounds.
+import {
+  maxChordDeviation as hermiteMaxChordDeviation, threePointChordDeviation, type ChordDeviation,
+} from './bounds.js';
+import { HermiteSegment, makeKinematics, type Kinematics } from './segment.js';
+import { InvalidInput, Status } from './status.js';
+import { type TangentRule } from './tangentRules.js';
+import { type Point } from './point.js';
+
+export interface Location {
+  segment: number;
+  w: number;
+}
+
+function validDerivative(derivative: number): boolean {
+  return derivative === 0 || derivative === 1 || derivative === 2;
+}
+
+export class Curve {
+  readonly dim: number;
+  // n knots, n - 1 segments
+  readonly knots: Float64Array;
+  readonly segments: readonly HermiteSegment[];
+  private readonly loopFree_: Uint8Array;
+  readonly rule: TangentRule;
+  private readonly last_: number;
+  private readonly loc_: Location = { segment: 0, w: 0 };
+  private readonly k_: Float64Array; // sample(): the Horner coefficients of one segment, 4 x dim
+  private readonly p_: Float64Array; // sample(): the end point
+
+  // For generators: knots (n values), segments (n - 1), per-segment loop guarantee, tangent rule.
+  constructor(knots: Float64Array, segments: HermiteSegment[], loopFree: Uint8Array, rule: TangentRule, dim: number) {
+    this.dim = dim;
+    this.knots = knots;
+    this.segments = segments;
+    this.loopFree_ = loopFree;
+    this.rule = rule;
+    this.k_ = new Float64Array(4 * dim);
+    this.p_ = new Float64Array(dim);
+    // the last segment that is not skipped, where t = k_{n-1} belongs (docs/math.md, "Evaluation")
+    let last = segments.length === 0 ? 0 : segments.length - 1;
+    while (last > 0 && segments[last]!.skipped()) --last;
+    this.last_ = last;
+  }
+
+  size(): number { return this.segments.length; } // number of segments
+  pointCount(): number { return this.knots.length; }
+  segment(r: number): HermiteSegment {
+    const s = this.segments[r];
+    if (s === undefined) throw new RangeError(`threepoint: segment index r = ${r} is outside [0, ${this.segments.length})`);
+    return s;
+  }
+  domainBegin(): number { return this.knots.length === 0 ? 0 : this.knots[0]!; }
+  domainEnd(): number { return this.knots.length === 0 ? 0 : this.knots[this.knots.length - 1]!; }
+  inDomain(t: number): boolean { return t >= this.domainBegin() && t <= this.domainEnd(); }
+
+  // Segment r with k_r <= t < k_{r+1} and h_r > 0 (right-continuous); the domain end belongs to
+  // the last segment that is not skipped. O(log n). t outside the domain maps to the end segments
+  // (local w outside [0, 1]).
+  locate(t: number, out: Location = { segment: 0, w: 0 }): Location {
+    out.segment = 0;
+    out.w = 0;
+    const segs = this.segments;
+    if (segs.length === 0) return out;
+    const it = upperBound(this.knots, t);
+    let r = it === 0 ? 0 : it - 1;
+    if (r > this.last_) r = this.last_;
+    while (r > 0 && segs[r]!.skipped()) --r; // only before the first segment with h > 0
+    out.segment = r;
+    out.w = segs[r]!.skipped() ? 0 : segs[r]!.local(t);
+    return out;
+  }
+
+  // Unchecked: the caller guarantees t in the domain; outside it the end polynomials extrapolate.
+  evaluateUnchecked(t: number, derivative = 0, out: Point = new Float64Array(this.dim)): Point {
+    const loc = this.locate(t, this.loc_);
+    return this.segments[loc.segment]!.derivativeAt(loc.w, derivative, out);
+  }
+  kinematicsUnchecked(t: number, out: Kinematics = makeKinematics(this.dim)): Kinematics {
+    const loc = this.locate(t, this.loc_);
+    return this.segments[loc.segment]!.kinematicsAt(loc.w, out);
+  }
+  // Clamped: t is clamped into the domain (a NaN t gives the domain start).
+  evaluateClamped(t: number, derivative = 0, out: Point = new Float64Array(this.dim)): Point {
+    return this.evaluateUnchecked(this.clamp(t), derivative, out);
+  }
+  // Checked, for the real-time path: no exception, a status.
+  tryEvaluate(t: number, derivative: number, out: Point): Status {
+    if (this.segments.length === 0) return Status.tooFewPoints;
+    if (!Number.isFinite(t) || !this.inDomain(t)) return Status.outOfDomain;
+    if (!validDerivative(derivative)) return Status.badParameter;
+    if (out.length < this.dim) return Status.sizeMismatch;
+    this.evaluateUnchecked(t, derivative, out);
+    return Status.ok;
+  }
+  tryKinematics(t: number, out: Kinematics): Status {
+    if (this.segments.length === 0) return Status.tooFewPoints;
+    if (!Number.isFinite(t) || !this.inDomain(t)) return Status.outOfDomain;
+    this.kinematicsUnchecked(t, out);
+    return Status.ok;
+  }
+  // Checked, throwing (for code that is not real-time); C++ throws std::domain_error.
+  evaluate(t: number, derivative = 0, out: Point = new Float64Array(this.dim)): Point {
+    const s = this.tryEvaluate(t, derivative, out);
+    if (s === Status.outOfDomain)
+      throw new InvalidInput(s, `threepoint: parameter t = ${t} is outside the curve's domain [k_0, k_{n-1}] = [${this.domainBegin()}, ${this.domainEnd()}]`);
+    if (s === Status.badParameter) throw new InvalidInput(s, `threepoint: derivative must be 0, 1 or 2, got ${derivative}`);
+    if (s === Status.sizeMismatch) throw new InvalidInput(s, `threepoint: out must hold ${this.dim} values, got ${out.length}`);
+    if (s !== Status.ok) throw new InvalidInput(s, 'threepoint: the curve is empty');
+    return out;
+  }
+
+  // Number of points sample() writes: perSegment per segment plus the final point.
+  sampleCount(perSegment: number): number {
+    return this.segments.length === 0 ? 0 : this.segments.length * perSegment + 1;
+  }
+
+  // The Table 1 workload: per segment the points at w = i / perSegment, i = 0 .. perSegment-1,
+  // then the end point; written row-major (point after point, dim values each) into out, which
+  // must hold sampleCount(perSegment) * dim values. derivative 0, 1 or 2. No allocation.
+  trySample(perSegment: number, out: Float64Array, derivative = 0): Status {
+    const segs = this.segments, N = this.dim;
+    if (segs.length === 0) return Status.tooFewPoints;
+    if (!(Number.isInteger(perSegment) && perSegment > 0) || !validDerivative(derivative)) return Status.badParameter;
+    if (!(out instanceof Float64Array) || out.length < this.sampleCount(perSegment) * N) return Status.sizeMismatch;
+    const step = 1 / perSegment;
+    const k = this.k_;
+    // per segment: the Horner coefficients of the derivative, then the samples. Written out here
+    // (C++: sample_segment) so that no double is passed to a call, which could box it.
+    for (let r = 0; r < segs.length; ++r) {
+      const sg = segs[r]!, c = sg.c, offset = r * perSegment * N;
+      const ih = sg.invH;
+      for (let j = 0; j < N; ++j) {
+        if (derivative === 0) {
+          k[j] = c[j]!; k[N + j] = c[N + j]!; k[2 * N + j] = c[2 * N + j]!; k[3 * N + j] = c[3 * N + j]!;
+        } else if (derivative === 1) {
+          k[j] = c[N + j]! * ih; k[N + j] = 2 * c[2 * N + j]! * ih; k[2 * N + j] = 3 * c[3 * N + j]! * ih; k[3 * N + j] = 0;
+        } else {
+          k[j] = (2 * c[2 * N + j]! * ih) * ih; k[N + j] = (6 * c[3 * N + j]! * ih) * ih; k[2 * N + j] = 0; k[3 * N + j] = 0;
+        }
+      }
+      for (let i = 0; i < perSegment; ++i) {
+        const w = i * step;
+        const o = offset + i * N;
+        for (let j = 0; j < N; ++j) out[o + j] = k[j]! + w * (k[N + j]! + w * (k[2 * N + j]! + w * k[3 * N + j]!));
+      }
+    }
+    const lastSeg = segs[this.last_]!;
+    const last = lastSeg.derivativeAt(lastSeg.skipped() ? 0 : 1, derivative, this.p_);
+    const tail = segs.length * perSegment * N;
+    for (let i = 0; i < N; ++i) out[tail + i] = last[i]!;
+    return Status.ok;
+  }
+  // The same, throwing; allocates `out` only when it is not given.
+  sample(perSegment: number, out?: Float64Array, derivative = 0): Float64Array {
+    if (this.segments.length === 0) throw new InvalidInput(Status.tooFewPoints, 'threepoint: the curve is empty');
+    if (!(Number.isInteger(perSegment) && perSegment > 0))
+      throw new InvalidInput(Status.badParameter, `threepoint: perSegment must be a positive integer, got ${perSegment}`);
+    if (!validDerivative(derivative))
+      throw new InvalidInput(Status.badParameter, `threepoint: derivative must be 0, 1 or 2, got ${derivative}`);
+    const need = this.sampleCount(perSegment) * this.dim;
+    const buf = out ?? new Float64Array(need);
+    const s = this.trySample(perSegment, buf, derivative);
+    if (s !== Status.ok)
+      throw new InvalidInput(s, `threepoint: out must be a Float64Array of at least sampleCount(${perSegment}) * dim = ${need} values, got ${buf.length}`);
+    return buf;
+  }
+
+  // Per segment, exact (docs/math.md sect. 2): the closed form at w = 1/3 for TPS (eq. 4, 10),
+  // the exact maximum for CR. C++: max_chord_deviation(r).
+  chordDeviation(r: number): ChordDeviation {
+    const s = this.segment(r);
+    return this.rule === 'threePoint' ? threePointChordDeviation(s) : hermiteMaxChordDeviation(s);
+  }
+  // The maximum chord distance of every segment (the envelope of eq. 4 / eq. 10).
+  maxChordDeviation(out: Float64Array = new Float64Array(this.segments.length)): Float64Array {
+    for (let r = 0; r < this.segments.length; ++r) out[r] = this.chordDeviation(r).distance;
+    return out;
+  }
+  // Whether a proof rules out a loop inside segment r (docs/math.md sect. 3).
+  loopFree(r: number): boolean {
+    this.segment(r);
+    return this.loopFree_[r] !== 0;
+  }
+
+  private clamp(t: number): number {
+    if (!(t > this.domainBegin())) return this.domainBegin();
+    if (t > this.domainEnd()) return this.domainEnd();
+    return t;
+  }
+}
+
+// std::upper_bound: the first index whose knot is greater than t (the end for a NaN t).
+function upperBound(knots: Float64Array, t: number): number {
+  let first = 0, count = knots.length;
+  while (count > 0) {
+    const step = count >> 1;
+    const it = first + step;
+    if (!(t < knots[it]!)) {
+      first = it + 1;
+      count -= step + 1;
+    } else {
+      count = step;
+    }
+  }
+  return first;
+}

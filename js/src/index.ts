@@ -1,0 +1,25 @@
+// threepoint: Three-Point-Splines and Catmull-Rom as cubic Hermite segments, a faithful port of
+// the C++ core (include/threepoint/threepoint.hpp).
+export { Status, InvalidInput, toString } from './status.js';
+export {
+  type Point, type PointLike, zero, copy, add, sub, scale, dot, equal, allFinite, maxAbs, norm, DBL_MIN,
+} from './point.js';
+export { HermiteSegment, makeKinematics, copyKinematics, type Kinematics } from './segment.js';
+export {
+  EndCondition, chordQuotient, copyQuotient, makeQuotient, threePointTangent, catmullRomTangent, knotTangent,
+  uniformScale, tangentRuleName, type TangentRule, type EndKind, type EndConditionLike, type ChordQuotient,
+} from './tangentRules.js';
+export { powerInterval, timeInterval, type KnotRule, type Interval } from './knotRules.js';
+export {
+  maxChordDeviation, threePointChordDeviation, perpendicular, chordDistance, type ChordDeviation,
+} from './bounds.js';
+export { Curve, type Location } from './curve.js';
+export {
+  Spline, Parameterization, ThreePointSpline, CatmullRomSpline, buildParts,
+  type PointsInput, type SplineOptions, type CurveParts,
+} from './spline.js';
+export { Stream, type StreamOptions, type StreamSettings } from './stream.js';
+export { version } from './version.js';
+export {
+  hermitePoint, threePointAt, threePointRecursiveAt, catmullRomAt, catmullRomRecursiveAt,
+} from './oneshot.js';

@@ -1,0 +1,135 @@
+// One-shot evaluation (oneshot.hpp): one point of segment r straight from its control points, with
+// no per-segment state. This is the setting of the paper's Table 1, and a game's, which evaluates
+// each entity once per frame. Interior segments only (the end conditions need the curve); a
+// coincident neighbour under the power rule gives a zero tangent (the limit for beta < 1, ERRATA E).
+// Every function writes into `out` and, after the first call for a dimension, allocates nothing.
+import { powerInterval, type Interval } from './knotRules.js';
+import { DBL_MIN, dot, type Point, type PointLike } from './point.js';
+import { catmullRomTangent, chordQuotient, makeQuotient, type ChordQuotient } from './tangentRules.js';
+
+interface Scratch {
+  d0: Float64Array; d: Float64Array; d2: Float64Array; a: Float64Array; b: Float64Array;
+  q0: ChordQuotient; q1: ChordQuotient; q2: ChordQuotient; iv: Interval;
+}
+const scratchByDim = new Map<number, Scratch>();
+function scratch(dim: number): Scratch {
+  let s = scratchByDim.get(dim);
+  if (s === undefined) {
+    const v = (): Float64Array => new Float64Array(dim);
+    s = { d0: v(), d: v(), d2: v(), a: v(), b: v(), q0: chordQuotient(dim), q1: chordQuotient(dim), q2: chordQuotient(dim), iv: { h: 0 } };
+    scratchByDim.set(dim, s);
+  }
+  return s;
+}
+
+// F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
+export function hermitePoint(p0: PointLike, d: PointLike, a: PointLike, b: PointLike, w: number, out: Point): Point {
+  const w2 = w * w, omw = 1 - w;
+  const h10 = w * omw * omw, h11 = w2 * (w - 1), h01 = w2 * (3 - 2 * w);
+  for (let i = 0; i < out.length; ++i) out[i] = p0[i]! + h10 * a[i]! + h11 * b[i]! + h01 * d[i]!;
+  return out;
+}
+
+// s = ||D||^beta (eq. 7) from the squared length, without the norm's square root where it can:
+// beta = 0.5 is sqrt(sqrt(D.D)). Falls back to the scaled norm when D.D is not a normal number.
+function knotLength(d: PointLike, dim: number, beta: number, iv: Interval): number {
+  const dd = dot(d, d, dim);
+  if (!(dd >= DBL_MIN && dd <= Number.MAX_VALUE)) {
+    iv.h = 0;
+    powerInterval(d, dim, beta, iv);
+    return iv.h;
+  }
+  if (beta === 0.5) return Math.sqrt(Math.sqrt(dd));
+  if (beta === 1) return Math.sqrt(dd);
+  if (beta === 0) return 1;
+  return Math.pow(dd, beta / 2);
+}
+
+function dimOf(out: Point, p0: PointLike): number {
+  if (out.length !== p0.length) throw new RangeError(`threepoint: out must have ${p0.length} coordinates, got ${out.length}`);
+  return out.length;
+}
+
+// Uniform TPS, eq. (2): alpha u (u-1)^2 D_{r,r-1} + alpha u^2 (u-1) D_{r+1,r} + u^2 (3-2u) D_{r+1,r} + P_r.
+export function threePointAt(pm: PointLike, p0: PointLike, p1: PointLike, u: number, alpha: number,
+  out: Point = new Float64Array(p0.length)): Point {
+  const N = dimOf(out, p0), s = scratch(N);
+  for (let i = 0; i < N; ++i) {
+    s.d[i] = p1[i]! - p0[i]!;
+    s.a[i] = alpha * (p0[i]! - pm[i]!);
+    s.b[i] = alpha * s.d[i]!;
+  }
+  return hermitePoint(p0, s.d, s.a, s.b, u, out);
+}
+
+// Recursive TPS (sect. 3, appendix 7.2.1 with ERRATA A3): the start tangent D_{r,r-1} / s_{r-1}
+// scaled to the segment, s_r / s_{r-1} D_{r,r-1}; w = v / s_r in [0, 1].
+export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, w: number, beta: number,
+  out: Point = new Float64Array(p0.length)): Point {
+  const N = dimOf(out, p0), s = scratch(N);
+  for (let i = 0; i < N; ++i) {
+    s.d0[i] = p0[i]! - pm[i]!;
+    s.d[i] = p1[i]! - p0[i]!;
+  }
+  // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
+  const dd0 = dot(s.d0, s.d0, N), dd1 = dot(s.d, s.d, N);
+  let k: number;
+  if (dd0 >= DBL_MIN && dd1 >= DBL_MIN && dd0 <= Number.MAX_VALUE && dd1 <= Number.MAX_VALUE) {
+    const ratio = dd1 / dd0;
+    k = beta === 0.5 ? Math.sqrt(Math.sqrt(ratio)) : beta === 1 ? Math.sqrt(ratio) : Math.pow(ratio, beta / 2);
+  } else {
+    const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv);
+    k = s0 > 0 ? s1 / s0 : 0;
+  }
+  for (let i = 0; i < N; ++i) s.a[i] = k * s.d0[i]!;
+  return hermitePoint(p0, s.d, s.a, s.d, w, out);
+}
+
+// Uniform CR, eq. (3): alpha u (u-1)^2 D_{r+1,r-1} + alpha u^2 (u-1) D_{r+2,r} + u^2 (3-2u) D_{r+1,r} + P_r.
+export function catmullRomAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, u: number, alpha: number,
+  out: Point = new Float64Array(p0.length)): Point {
+  const N = dimOf(out, p0), s = scratch(N);
+  for (let i = 0; i < N; ++i) {
+    s.d[i] = p1[i]! - p0[i]!;
+    s.a[i] = alpha * (p1[i]! - pm[i]!);
+    s.b[i] = alpha * (p2[i]! - p0[i]!);
+  }
+  return hermitePoint(p0, s.d, s.a, s.b, u, out);
+}
+
+// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
+// scaled to the segment; w = v / s_r in [0, 1].
+export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, w: number,
+  beta: number, out: Point = new Float64Array(p0.length)): Point {
+  const N = dimOf(out, p0), s = scratch(N);
+  for (let i = 0; i < N; ++i) {
+    s.d0[i] = p0[i]! - pm[i]!;
+    s.d[i] = p1[i]! - p0[i]!;
+    s.d2[i] = p2[i]! - p1[i]!;
+  }
+  const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
+  if (!(s1 > 0)) { // a skipped segment
+    for (let i = 0; i < N; ++i) out[i] = p0[i]!;
+    return out;
+  }
+  if (!(s0 > 0) || !(s2 > 0)) { // a coincident neighbour: look through it as the curve does
+    const q0 = makeQuotient(s.d0, s0, s.q0), q1 = makeQuotient(s.d, s1, s.q1), q2 = makeQuotient(s.d2, s2, s.q2);
+    const a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
+    catmullRomTangent(a, q1, 1, s.a);
+    catmullRomTangent(q1, b, 1, s.b);
+    for (let i = 0; i < N; ++i) {
+      s.a[i] = s1 * s.a[i]!;
+      s.b[i] = s1 * s.b[i]!;
+    }
+    return hermitePoint(p0, s.d, s.a, s.b, w, out);
+  }
+  // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
+  // (s2 D1 + s1^2/s2 D2)/(s1+s2)
+  const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
+  const a0 = s1 * s1 / s0 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = s1 * s1 / s2 * i12;
+  for (let i = 0; i < N; ++i) {
+    s.a[i] = a0 * s.d0[i]! + a1 * s.d[i]!;
+    s.b[i] = b1 * s.d[i]! + b2 * s.d2[i]!;
+  }
+  return hermitePoint(p0, s.d, s.a, s.b, w, out);
+}

@@ -1,0 +1,150 @@
+// One cubic Hermite segment: the common form of every method in the paper (segment.hpp,
+// docs/math.md sect. 1).
+import { type Point, type PointLike } from './point.js';
+
+// Position, first and second derivative at one parameter value.
+export interface Kinematics {
+  position: Point;
+  velocity: Point; // dF/dparameter
+  acceleration: Point; // d2F/dparameter2
+}
+
+export function makeKinematics(dim: number): Kinematics {
+  return { position: new Float64Array(dim), velocity: new Float64Array(dim), acceleration: new Float64Array(dim) };
+}
+
+export function copyKinematics(from: Kinematics, to: Kinematics): Kinematics {
+  to.position.set(from.position);
+  to.velocity.set(from.velocity);
+  to.acceleration.set(from.acceleration);
+  return to;
+}
+
+// Segment r of a curve, on [t0, t0 + h] with local w = (t - t0) / h in [0, 1].
+// Stored as Horner coefficients in w: F(w) = c[0] + w (c[1] + w (c[2] + w c[3])), flat in `c`:
+// coordinate i of coefficient k is c[k * dim + i].
+// A segment with h == 0 is skipped (docs/math.md, "zero-length segments"): it is the constant c[0].
+export class HermiteSegment {
+  readonly dim: number;
+  t0 = 0;
+  h = 0;
+  invH = 0; // 1/h, or 0 for a skipped segment
+  readonly c: Float64Array;
+  readonly d: Float64Array; // the chord P_{r+1} - P_r, exact (the coefficients would round it)
+
+  constructor(dim: number) {
+    this.dim = dim;
+    this.c = new Float64Array(4 * dim);
+    this.d = new Float64Array(dim);
+  }
+
+  // The cubic Hermite through p0 (tangent m0) and p1 (tangent m1), tangents per unit of the curve
+  // parameter: c = p0, h m0, 3D - 2h m0 - h m1, -2D + h m0 + h m1 with D = p1 - p0.
+  // For TPS this is eq. (2) with m0 = alpha D_{r,r-1}, m1 = alpha D_{r+1,r} (ERRATA C); for the
+  // recursive forms it is appendix 7.2.1 / 7.3.1 (ERRATA A3, A5) written in w = v / s_r.
+  static make(t0: number, h: number, p0: PointLike, p1: PointLike, m0: PointLike, m1: PointLike, dim: number): HermiteSegment {
+    return new HermiteSegment(dim).set(t0, h, p0, p1, m0, m1);
+  }
+
+  // make() in place (the stream's ring reuses its segments). The arguments must not alias `c`, `d`.
+  set(t0: number, h: number, p0: PointLike, p1: PointLike, m0: PointLike, m1: PointLike): this {
+    const N = this.dim, c = this.c, d = this.d;
+    this.t0 = t0;
+    this.h = h;
+    for (let i = 0; i < N; ++i) d[i] = p1[i]! - p0[i]!;
+    c.fill(0);
+    const inv = 1 / h;
+    if (!(h > 0) || !(inv <= Number.MAX_VALUE)) { // skipped (also a subnormal h): the constant p0
+      this.h = 0;
+      this.invH = 0;
+      for (let i = 0; i < N; ++i) c[i] = p0[i]!;
+      return this;
+    }
+    this.invH = inv;
+    for (let i = 0; i < N; ++i) {
+      const a = h * m0[i]!;
+      const b = h * m1[i]!;
+      c[i] = p0[i]!;
+      c[N + i] = a;
+      c[2 * N + i] = 3 * d[i]! - 2 * a - b;
+      c[3 * N + i] = -2 * d[i]! + a + b;
+    }
+    return this;
+  }
+
+  copyFrom(s: HermiteSegment): this {
+    this.t0 = s.t0;
+    this.h = s.h;
+    this.invH = s.invH;
+    this.c.set(s.c);
+    this.d.set(s.d);
+    return this;
+  }
+
+  skipped(): boolean {
+    return !(this.h > 0);
+  }
+  t1(): number {
+    return this.t0 + this.h;
+  }
+  local(t: number): number {
+    return (t - this.t0) * this.invH;
+  }
+
+  // Values at local w; derivatives are per unit of the curve parameter (chain rule dw/dt = 1/h).
+  positionAt(w: number, out: Point = new Float64Array(this.dim)): Point {
+    const N = this.dim, c = this.c;
+    for (let i = 0; i < N; ++i) out[i] = c[i]! + w * (c[N + i]! + w * (c[2 * N + i]! + w * c[3 * N + i]!));
+    return out;
+  }
+  velocityAt(w: number, out: Point = new Float64Array(this.dim)): Point {
+    const N = this.dim, c = this.c;
+    for (let i = 0; i < N; ++i) out[i] = (c[N + i]! + w * (2 * c[2 * N + i]! + w * (3 * c[3 * N + i]!))) * this.invH;
+    return out;
+  }
+  accelerationAt(w: number, out: Point = new Float64Array(this.dim)): Point {
+    const N = this.dim, c = this.c;
+    // divided by h twice, not by h^2, which would overflow for h < sqrt(min normal)
+    for (let i = 0; i < N; ++i) out[i] = ((2 * c[2 * N + i]! + 6 * w * c[3 * N + i]!) * this.invH) * this.invH;
+    return out;
+  }
+  // derivative 0, 1 or 2 (anything else gives zero: every higher derivative but the third is 0)
+  derivativeAt(w: number, order: number, out: Point = new Float64Array(this.dim)): Point {
+    switch (order) {
+      case 0: return this.positionAt(w, out);
+      case 1: return this.velocityAt(w, out);
+      case 2: return this.accelerationAt(w, out);
+      default: return out.fill(0);
+    }
+  }
+  kinematicsAt(w: number, out: Kinematics = makeKinematics(this.dim)): Kinematics {
+    this.positionAt(w, out.position);
+    this.velocityAt(w, out.velocity);
+    this.accelerationAt(w, out.acceleration);
+    return out;
+  }
+
+  // The Hermite data back from the coefficients.
+  start(out: Point = new Float64Array(this.dim)): Point {
+    for (let i = 0; i < this.dim; ++i) out[i] = this.c[i]!;
+    return out;
+  }
+  end(out: Point = new Float64Array(this.dim)): Point {
+    for (let i = 0; i < this.dim; ++i) out[i] = this.c[i]! + this.d[i]!;
+    return out;
+  }
+  chord(out: Point = new Float64Array(this.dim)): Point {
+    out.set(this.d);
+    return out;
+  }
+  // h m0 and h m1: the tangents scaled to the local parameter w
+  startTangentW(out: Point = new Float64Array(this.dim)): Point {
+    for (let i = 0; i < this.dim; ++i) out[i] = this.c[this.dim + i]!;
+    return out;
+  }
+  endTangentW(out: Point = new Float64Array(this.dim)): Point {
+    const N = this.dim, c = this.c;
+    for (let i = 0; i < N; ++i) out[i] = c[N + i]! + 2 * c[2 * N + i]! + 3 * c[3 * N + i]!;
+    return out;
+  }
+}

@@ -1,0 +1,288 @@
+// Generators: control points plus a tangent rule, a knot rule and end conditions become a curve
+// (spline.hpp).
+import { Curve } from './curve.js';
+import { powerInterval, type Interval, type KnotRule } from './knotRules.js';
+import { allFinite, sub, type PointLike } from './point.js';
+import { HermiteSegment } from './segment.js';
+import { InvalidInput, Status } from './status.js';
+import {
+  chordQuotient, knotTangent, makeQuotient, uniformScale,
+  type ChordQuotient, type EndCondition, type EndConditionLike, type EndKind, type TangentRule,
+} from './tangentRules.js';
+
+// Control points: one array per point (number[][]), or flat coordinates with a dimension
+// ({ data: Float64Array, dim }), point after point.
+export type PointsInput = ArrayLike<ArrayLike<number>> | { data: ArrayLike<number>; dim: number };
+
+// The knot rule with its values: one alpha (uniform) or beta (power) for all segments or one per
+// segment (n - 1 values), or one time per point.
+export interface Parameterization {
+  rule: KnotRule;
+  values: ArrayLike<number>;
+  perSegment: boolean; // values holds one alpha or beta per segment (n - 1), not one for all
+}
+
+export const Parameterization = {
+  uniform(alpha: number | ArrayLike<number>): Parameterization {
+    return typeof alpha === 'number'
+      ? { rule: 'uniform', values: [alpha], perSegment: false }
+      : { rule: 'uniform', values: alpha, perSegment: true };
+  },
+  power(beta: number | ArrayLike<number>): Parameterization {
+    return typeof beta === 'number'
+      ? { rule: 'power', values: [beta], perSegment: false }
+      : { rule: 'power', values: beta, perSegment: true };
+  },
+  centripetal(): Parameterization {
+    return Parameterization.power(0.5);
+  },
+  chordal(): Parameterization {
+    return Parameterization.power(1);
+  },
+  timestamps(times: ArrayLike<number>): Parameterization {
+    return { rule: 'times', values: times, perSegment: false };
+  },
+};
+
+// The options of ThreePointSpline / CatmullRomSpline: at most one of alpha, beta, times (none:
+// alpha = 1, as the C++ default); `end` is used by Catmull-Rom only (but validated for both).
+export interface SplineOptions {
+  alpha?: number | ArrayLike<number>;
+  beta?: number | ArrayLike<number>;
+  times?: ArrayLike<number>;
+  start?: EndConditionLike;
+  end?: EndConditionLike;
+}
+
+function fail(s: Status, what: string): never {
+  throw new InvalidInput(s, 'threepoint: ' + what);
+}
+
+// The points as flat coordinates. Shape errors are reported here, in the order of the C++
+// validation (too few points before anything else).
+function flatten(points: PointsInput): { data: Float64Array; n: number; dim: number } {
+  if (points === null || typeof points !== 'object')
+    throw new TypeError('threepoint: points must be number[][] or { data: Float64Array, dim }');
+  if (!('length' in points) && 'data' in points && 'dim' in points) {
+    const dim = points.dim;
+    if (!(Number.isInteger(dim) && dim >= 1)) fail(Status.sizeMismatch, `points: dim must be a positive integer, got ${dim}`);
+    const len = points.data.length;
+    if (len % dim !== 0) fail(Status.sizeMismatch, `points: data holds ${len} values, not a multiple of dim = ${dim}`);
+    const n = len / dim;
+    if (n < 2) fail(Status.tooFewPoints, `points: need at least 2 control points, got ${n}`);
+    return { data: Float64Array.from(points.data), n, dim };
+  }
+  if (typeof (points as ArrayLike<unknown>).length !== 'number')
+    throw new TypeError('threepoint: points must be number[][] or { data: Float64Array, dim }');
+  const rows = points as ArrayLike<ArrayLike<number>>;
+  const n = rows.length;
+  if (n < 2) fail(Status.tooFewPoints, `points: need at least 2 control points, got ${n}`);
+  const dim = rows[0]?.length;
+  if (!(typeof dim === 'number' && dim >= 1)) fail(Status.sizeMismatch, 'points: P[0] must be an array of at least 1 coordinate');
+  const data = new Float64Array(n * dim);
+  for (let i = 0; i < n; ++i) {
+    const row = rows[i];
+    if (row === null || row === undefined || row.length !== dim)
+      fail(Status.sizeMismatch, `points: P[${i}] has ${row?.length ?? 0} coordinates, P[0] has ${dim}`);
+    for (let k = 0; k < dim; ++k) data[i * dim + k] = Number(row[k]);
+  }
+  return { data, n, dim };
+}
+
+function endKind(e: EndConditionLike | undefined, name: string): EndKind {
+  if (e === undefined) return 'extend';
+  if (e.kind !== 'extend' && e.kind !== 'zero' && e.kind !== 'tangent')
+    fail(Status.badParameter, `${name}: kind must be 'extend', 'zero' or 'tangent', got ${String(e.kind)}`);
+  return e.kind;
+}
+
+// The generator: everything that defines a curve. build() validates and evaluates it.
+export class Spline {
+  points: PointsInput;
+  rule: TangentRule = 'threePoint';
+  param: Parameterization = Parameterization.uniform(1);
+  start: EndConditionLike = { kind: 'extend' };
+  end: EndConditionLike = { kind: 'extend' }; // used by Catmull-Rom only
+
+  constructor(points: PointsInput, rule: TangentRule = 'threePoint', param?: Parameterization,
+    start?: EndConditionLike, end?: EndConditionLike) {
+    this.points = points;
+    this.rule = rule;
+    if (param !== undefined) this.param = param;
+    if (start !== undefined) this.start = start;
+    if (end !== undefined) this.end = end;
+  }
+
+  // Throws InvalidInput naming the problem.
+  build(): Curve {
+    const c = buildParts(this);
+    return new Curve(c.knots, c.segments, c.loopFree, c.rule, c.dim);
+  }
+}
+
+export interface CurveParts {
+  knots: Float64Array;
+  segments: HermiteSegment[];
+  loopFree: Uint8Array;
+  rule: TangentRule;
+  dim: number;
+}
+
+// Spline::build() without the Curve, so that ThreePointSpline and CatmullRomSpline can be curves.
+export function buildParts(g: Spline): CurveParts {
+  const rule = g.rule;
+  if (rule !== 'threePoint' && rule !== 'catmullRom')
+    fail(Status.badParameter, `rule must be 'threePoint' or 'catmullRom', got ${String(rule)}`);
+  const pr = g.param.rule;
+  if (pr !== 'uniform' && pr !== 'power' && pr !== 'times')
+    fail(Status.badParameter, `param.rule must be 'uniform', 'power' or 'times', got ${String(pr)}`);
+  const { data: P, n, dim: N } = flatten(g.points);
+  const values = Float64Array.from(g.param.values, Number);
+  const start = toEnd(g.start, 'start', N), end = toEnd(g.end, 'end', N);
+  const perSegment = g.param.perSegment === true;
+  validate(pr, values, perSegment, P, n, N, g.start, g.end, start, end);
+
+  const value = (j: number): number => (perSegment ? values[j]! : values[0]!);
+  const scale = (j: number): number => (pr === 'uniform' ? uniformScale(rule, value(j)) : 1);
+
+  const m = n - 1; // segments
+  const h = new Float64Array(m), knots = new Float64Array(n);
+  const quot: ChordQuotient[] = [];
+  const pt = (i: number): Float64Array => P.subarray(i * N, (i + 1) * N);
+  const d = new Float64Array(N);
+  const iv: Interval = { h: 0 };
+  knots[0] = pr === 'times' ? values[0]! : 0;
+  for (let j = 0; j < m; ++j) {
+    sub(pt(j + 1), pt(j), d);
+    if (pr === 'uniform') {
+      h[j] = 1;
+    } else if (pr === 'power') {
+      if (powerInterval(d, N, value(j), iv) !== Status.ok)
+        fail(Status.badParameter, `the knot interval |P[${j + 1}] - P[${j}]|^beta overflows or underflows; scale the points`);
+      h[j] = iv.h;
+    } else {
+      h[j] = values[j + 1]! - values[j]!; // validated: > 0 and finite
+    }
+    // eq. (8) as corrected by ERRATA A1: cumulative knots; times are the knots themselves
+    knots[j + 1] = pr === 'times' ? values[j + 1]! : knots[j]! + h[j]!;
+    quot.push(makeQuotient(d, h[j]!, chordQuotient(N)));
+  }
+  // Tangent per knot, looking through skipped segments (docs/math.md, "zero-length segments").
+  const tangent: Float64Array[] = [];
+  {
+    const nextOf: ChordQuotient[] = new Array<ChordQuotient>(n); // nearest present quotient at index >= j
+    let nx = chordQuotient(N);
+    for (let j = n; j-- > 0;) {
+      if (j < m && quot[j]!.present) nx = quot[j]!;
+      nextOf[j] = nx;
+    }
+    let pv = chordQuotient(N);
+    for (let j = 0; j < n; ++j) {
+      if (j > 0 && quot[j - 1]!.present) pv = quot[j - 1]!;
+      tangent.push(knotTangent(rule, pv, nextOf[j]!, scale(j === 0 ? 0 : j - 1), start, end, new Float64Array(N)));
+    }
+  }
+  const segs: HermiteSegment[] = [];
+  const loopFree = new Uint8Array(m);
+  const nextLive = new Array<number>(m + 1).fill(m);
+  for (let j = m; j-- > 0;) nextLive[j] = h[j]! > 0 ? j : nextLive[j + 1]!;
+  let prevLive = m; // none yet
+  for (let j = 0; j < m; ++j) {
+    const s = HermiteSegment.make(knots[j]!, h[j]!, pt(j), pt(j + 1), tangent[j]!, tangent[j + 1]!, N);
+    if (!allFinite(s.c, 4 * N)) fail(Status.badParameter, `segment ${j} overflows; scale the points`);
+    segs.push(s);
+    loopFree[j] = guaranteesNoLoop(j, h, prevLive, nextLive[j + 1]!, rule, pr, value, start, end) ? 1 : 0;
+    if (h[j]! > 0) prevLive = j;
+  }
+  return { knots, segments: segs, loopFree, rule, dim: N };
+}
+
+function toEnd(e: EndConditionLike | undefined, name: string, N: number): EndCondition {
+  const kind = endKind(e, name);
+  const tangent = new Float64Array(N);
+  if (kind === 'tangent' && e?.tangent !== undefined && e.tangent.length === N)
+    for (let i = 0; i < N; ++i) tangent[i] = Number(e.tangent[i]);
+  return { kind, tangent };
+}
+
+// docs/math.md sect. 3. prev / next: the nearest segments with h > 0 before and after j
+// (m if none), whose chords enter segment j's tangents.
+function guaranteesNoLoop(j: number, h: Float64Array, prev: number, next: number, rule: TangentRule, pr: KnotRule,
+  value: (j: number) => number, start: EndCondition, end: EndCondition): boolean {
+  if (!(h[j]! > 0)) return true; // a skipped segment is a point
+  if (rule === 'threePoint') {
+    // ERRATA B2 (uniform, lambda = alpha of the segment's own chord), B3 / D (lambda = 1)
+    if (pr !== 'uniform') return true;
+    const lambda = value(j);
+    return lambda >= 0 && lambda < 4;
+  }
+  // CR: centripetal only (Yuksel, Schaefer & Keyser 2011), ends extended
+  const m = h.length;
+  if (pr !== 'power' || value(j) !== 0.5) return false;
+  if (prev === m ? start.kind !== 'extend' : value(prev) !== 0.5) return false;
+  if (next === m ? end.kind !== 'extend' : value(next) !== 0.5) return false;
+  return true;
+}
+
+function validate(pr: KnotRule, values: Float64Array, perSegment: boolean, P: Float64Array, n: number, N: number,
+  startIn: EndConditionLike | undefined, endIn: EndConditionLike | undefined, start: EndCondition, end: EndCondition): void {
+  if (n < 2) fail(Status.tooFewPoints, `points: need at least 2 control points, got ${n}`);
+  for (let i = 0; i < n; ++i)
+    if (!allFinite(P.subarray(i * N, (i + 1) * N), N)) fail(Status.notFinite, `points: P[${i}] is not finite`);
+  const nv = values.length;
+  const name = pr === 'uniform' ? 'alpha' : pr === 'power' ? 'beta' : 'times';
+  if (pr === 'times') {
+    if (nv !== n) fail(Status.sizeMismatch, `times: need one time per point (${n}), got ${nv}`);
+  } else if (perSegment ? nv !== n - 1 : nv !== 1) {
+    fail(Status.sizeMismatch, `${name}: need ${perSegment ? `one value per segment (${n - 1})` : 'one value'}, got ${nv}`);
+  }
+  for (let i = 0; i < nv; ++i) {
+    const x = values[i]!;
+    if (!Number.isFinite(x)) fail(Status.notFinite, `${name}[${i}] is not finite`);
+    if (pr === 'power' && x < 0) fail(Status.badParameter, `beta[${i}] must be >= 0, got ${x}`);
+    if (pr === 'times' && i > 0 && !(x > values[i - 1]!))
+      fail(Status.notIncreasing, `times: must increase strictly, but times[${i}] <= times[${i - 1}]`);
+  }
+  if (pr === 'times')
+    for (let i = 0; i + 1 < nv; ++i)
+      if (!Number.isFinite(values[i + 1]! - values[i]!)) fail(Status.badParameter, `times: the interval after times[${i}] overflows`);
+  checkTangent(startIn, start, 'start', N);
+  checkTangent(endIn, end, 'end', N);
+}
+
+function checkTangent(given: EndConditionLike | undefined, e: EndCondition, name: string, N: number): void {
+  if (e.kind !== 'tangent') return;
+  const t = given?.tangent;
+  if (t === undefined || t === null || t.length !== N)
+    fail(Status.sizeMismatch, `${name}.tangent: need ${N} coordinates, got ${t?.length ?? 'none'}`);
+  if (!allFinite(e.tangent, N)) fail(Status.notFinite, `${name} tangent is not finite`);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Convenience: the two methods as curves (C++ three_point_spline / catmull_rom_spline).
+
+function paramOf(o: SplineOptions): Parameterization {
+  const given = (o.alpha !== undefined ? 1 : 0) + (o.beta !== undefined ? 1 : 0) + (o.times !== undefined ? 1 : 0);
+  if (given > 1) fail(Status.badParameter, 'options: give one of alpha, beta, times, not several');
+  if (o.beta !== undefined) return Parameterization.power(o.beta);
+  if (o.times !== undefined) return Parameterization.timestamps(o.times);
+  return Parameterization.uniform(o.alpha ?? 1);
+}
+
+// Three-Point-Spline: backward-difference tangents, no look-ahead (paper sect. 2 and 3).
+// `alpha`: uniform knots, eq. (2); `beta`: recursive (power) knots, eq. (7); `times`: ERRATA D.
+export class ThreePointSpline extends Curve {
+  constructor(points: PointsInput, options: SplineOptions = {}) {
+    const c = buildParts(new Spline(points, 'threePoint', paramOf(options), options.start, options.end));
+    super(c.knots, c.segments, c.loopFree, c.rule, c.dim);
+  }
+}
+
+// Catmull-Rom: three-point (Barry-Goldman) tangents, one point of look-ahead (eq. (3), (9)).
+// `alpha` 0.5 is the classic uniform CR; `beta` 0.5 centripetal, 1 chordal.
+export class CatmullRomSpline extends Curve {
+  constructor(points: PointsInput, options: SplineOptions = {}) {
+    const c = buildParts(new Spline(points, 'catmullRom', paramOf(options), options.start, options.end));
+    super(c.knots, c.segments, c.loopFree, c.rule, c.dim);
+  }
+}

@@ -1,0 +1,121 @@
+// Tangent rules: the derivative m_j at each knot (tangent_rules.hpp; docs/math.md, "Tangent rules",
+// "End conditions").
+import { type Point, type PointLike } from './point.js';
+
+export type TangentRule =
+  | 'threePoint' // TPS: backward difference, paper eq. (2) and appendix 7.2.1
+  | 'catmullRom'; // CR: three-point (Barry-Goldman) difference, paper eq. (3) and eq. (9)
+
+export function tangentRuleName(r: TangentRule): string {
+  return r === 'threePoint' ? 'three_point' : 'catmull_rom';
+}
+
+// How the missing side of the first (and, for CR, the last) knot is filled.
+export type EndKind =
+  | 'extend' // virtual point continuing the first/last chord: P_{-1} = 2P_0 - P_1, h_{-1} = h_0
+  | 'zero' // m = 0: start (end) at rest
+  | 'tangent'; // the caller's vector, per unit of the curve parameter
+
+// As given by the caller; `tangent` only with kind 'tangent'.
+export interface EndConditionLike {
+  kind: EndKind;
+  tangent?: PointLike;
+}
+
+export interface EndCondition {
+  kind: EndKind;
+  tangent: Point;
+}
+
+export const EndCondition = {
+  extend(dim: number): EndCondition {
+    return { kind: 'extend', tangent: new Float64Array(dim) };
+  },
+  atRest(dim: number): EndCondition {
+    return { kind: 'zero', tangent: new Float64Array(dim) };
+  },
+  given(m: PointLike): EndCondition {
+    return { kind: 'tangent', tangent: Float64Array.from(m) };
+  },
+};
+
+// One side of a knot: the difference quotient q = D / h of the nearest segment that is not
+// skipped, and its parameter length h. `present` is false where no such segment exists.
+export interface ChordQuotient {
+  q: Point;
+  h: number;
+  present: boolean;
+}
+
+export function chordQuotient(dim: number): ChordQuotient {
+  return { q: new Float64Array(dim), h: 0, present: false };
+}
+
+export function copyQuotient(from: ChordQuotient, to: ChordQuotient): ChordQuotient {
+  to.q.set(from.q);
+  to.h = from.h;
+  to.present = from.present;
+  return to;
+}
+
+// Writes the quotient of chord d over h into `out` (a fresh, absent quotient if h <= 0).
+export function makeQuotient(d: PointLike, h: number, out: ChordQuotient): ChordQuotient {
+  const N = out.q.length;
+  if (h > 0) {
+    const inv = 1 / h;
+    for (let i = 0; i < N; ++i) out.q[i] = inv * d[i]!;
+    out.h = h;
+    out.present = true;
+  } else {
+    out.q.fill(0);
+    out.h = 0;
+    out.present = false;
+  }
+  return out;
+}
+
+// TPS: m_j = c q_{j-1} (eq. 2: alpha D_{r,r-1}; recursive 7.2.1 / eq. 11: D_{r,r-1} / s_{r-1}).
+export function threePointTangent(prev: ChordQuotient, c: number, out: Point): Point {
+  for (let i = 0; i < out.length; ++i) out[i] = c * prev.q[i]!;
+  return out;
+}
+
+// CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent
+// (ERRATA C). Uniform h gives c (q_{j-1} + q_j) / 2 = alpha D_{r+1,r-1} with c = 2 alpha (eq. 3).
+export function catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, c: number, out: Point): Point {
+  const inv = 1 / (prev.h + next.h);
+  for (let i = 0; i < out.length; ++i) out[i] = c * (next.h * prev.q[i]! + prev.h * next.q[i]!) * inv;
+  return out;
+}
+
+// The tangent at a knot from its two sides, applying the end conditions where a side is missing.
+// `c` is the uniform scale (alpha for TPS, 2 alpha for CR) or 1 for the power and time rules.
+export function knotTangent(
+  rule: TangentRule, prev: ChordQuotient, next: ChordQuotient, c: number,
+  start: EndCondition, end: EndCondition, out: Point,
+): Point {
+  if (!prev.present && !next.present) return out.fill(0); // all points coincide
+  if (!prev.present) {
+    if (start.kind === 'zero') return out.fill(0);
+    if (start.kind === 'tangent') return copyInto(start.tangent, out);
+    // extend: the virtual previous chord equals the next one
+    return rule === 'threePoint' ? threePointTangent(next, c, out) : catmullRomTangent(next, next, c, out);
+  }
+  if (rule === 'threePoint') return threePointTangent(prev, c, out);
+  if (!next.present) {
+    if (end.kind === 'zero') return out.fill(0);
+    if (end.kind === 'tangent') return copyInto(end.tangent, out);
+    return catmullRomTangent(prev, prev, c, out); // extend
+  }
+  return catmullRomTangent(prev, next, c, out);
+}
+
+function copyInto(a: Point, out: Point): Point {
+  out.set(a);
+  return out;
+}
+
+// The uniform scale c of a knot rule's tangent (docs/math.md): alpha for TPS, 2 alpha for CR.
+export function uniformScale(rule: TangentRule, alpha: number): number {
+  return rule === 'threePoint' ? alpha : 2 * alpha;
+}

@@ -1,0 +1,2 @@
+// The package version; must equal include/threepoint/version.hpp (checked by test/version.test.ts).
+export const version = '0.1.0';

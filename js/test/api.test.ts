@@ -1,0 +1,129 @@
+// The public API: input forms, options, domain policy, statuses, messages that name the argument,
+// the one-shot functions against the curve (as tests/cpp/test_api.cpp), and the version.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import {
+  CatmullRomSpline, InvalidInput, Parameterization, Spline, Status, ThreePointSpline, catmullRomAt,
+  catmullRomRecursiveAt, threePointAt, threePointRecursiveAt, version,
+} from '../src/index.js';
+import { distInf, randomPoint, rng, seed, count } from './helpers.js';
+
+const pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]];
+function thrown(f: () => unknown): InvalidInput {
+  try { f(); } catch (e) { return e as InvalidInput; }
+  throw new Error('did not throw');
+}
+
+describe('input forms', () => {
+  it('number[][] and { data: Float64Array, dim } give the same curve', () => {
+    const a = new ThreePointSpline(pts, { beta: 0.5 });
+    const b = new ThreePointSpline({ data: Float64Array.from(pts.flat()), dim: 2 }, { beta: 0.5 });
+    expect(Array.from(b.knots)).toEqual(Array.from(a.knots));
+    for (let r = 0; r < a.size(); ++r) expect(Array.from(b.segments[r]!.c)).toEqual(Array.from(a.segments[r]!.c));
+    expect(a.dim).toBe(2);
+    expect(a.pointCount()).toBe(5);
+    expect(a.knots).toBeInstanceOf(Float64Array);
+  });
+  it('the generator (Spline + Parameterization) equals the convenience classes', () => {
+    const g = new Spline(pts, 'catmullRom', Parameterization.centripetal());
+    const c = g.build(), d = new CatmullRomSpline(pts, { beta: 0.5 });
+    expect(Array.from(c.segments[2]!.c)).toEqual(Array.from(d.segments[2]!.c));
+    expect(c.rule).toBe('catmullRom');
+  });
+  it('uniform TPS with alpha = 1 equals recursive TPS with beta = 0 (ERRATA C)', () => {
+    const a = new ThreePointSpline(pts, { alpha: 1 }), b = new ThreePointSpline(pts, { beta: 0 });
+    for (let t = 0; t <= 4; t += 0.125) expect(distInf(a.evaluate(t), b.evaluate(t))).toBeLessThanOrEqual(1e-14);
+  });
+  it('no option means alpha = 1, as the C++ default', () => {
+    expect(Array.from(new ThreePointSpline(pts).segments[1]!.c)).toEqual(Array.from(new ThreePointSpline(pts, { alpha: 1 }).segments[1]!.c));
+  });
+});
+
+describe('bad input throws InvalidInput naming the argument', () => {
+  it.each([
+    ['two rules', () => new ThreePointSpline(pts, { alpha: 1, beta: 0.5 }), Status.badParameter, /one of alpha, beta, times/],
+    ['a ragged row', () => new ThreePointSpline([[0, 0], [1]]), Status.sizeMismatch, /P\[1\] has 1 coordinates/],
+    ['flat data of the wrong length', () => new ThreePointSpline({ data: new Float64Array(5), dim: 2 }), Status.sizeMismatch, /multiple of dim/],
+    ['a bad dim', () => new ThreePointSpline({ data: new Float64Array(4), dim: 0 }), Status.sizeMismatch, /dim/],
+    ['a per-segment alpha of the wrong length', () => new ThreePointSpline(pts, { alpha: [1, 1] }), Status.sizeMismatch, /alpha: need one value per segment \(4\), got 2/],
+    ['a bad end kind', () => new CatmullRomSpline(pts, { end: { kind: 'free' as never } }), Status.badParameter, /end: kind/],
+    ['a missing tangent', () => new CatmullRomSpline(pts, { start: { kind: 'tangent' } }), Status.sizeMismatch, /start\.tangent/],
+    ['a NaN time', () => new ThreePointSpline(pts, { times: [0, 1, NaN, 3, 4] }), Status.notFinite, /times\[2\]/],
+  ])('%s', (_, f, code, message) => {
+    const e = thrown(f);
+    expect(e).toBeInstanceOf(InvalidInput);
+    expect(e).toBeInstanceOf(RangeError);
+    expect(e.code).toBe(code);
+    expect(e.message).toMatch(message);
+  });
+  it('points that are not an array are a TypeError', () => {
+    expect(() => new ThreePointSpline(42 as never)).toThrow(TypeError);
+  });
+});
+
+describe('evaluation and domain (docs/math.md, "Evaluation and domain")', () => {
+  const c = new ThreePointSpline(pts, { beta: 0.5 });
+  it('checked: tryEvaluate returns a status, evaluate throws naming t', () => {
+    const out = new Float64Array(2);
+    expect(c.tryEvaluate(-0.1, 0, out)).toBe(Status.outOfDomain);
+    expect(c.tryEvaluate(NaN, 0, out)).toBe(Status.outOfDomain);
+    expect(c.tryEvaluate(1, 3, out)).toBe(Status.badParameter);
+    expect(c.tryEvaluate(1, 0, new Float64Array(1))).toBe(Status.sizeMismatch);
+    expect(c.tryEvaluate(c.domainEnd(), 0, out)).toBe(Status.ok);
+    expect(distInf(out, pts[4]!)).toBeLessThanOrEqual(1e-14);
+    expect(thrown(() => c.evaluate(100)).message).toMatch(/parameter t = 100 is outside/);
+    expect(thrown(() => c.evaluate(1, 7)).message).toMatch(/derivative must be 0, 1 or 2, got 7/);
+  });
+  it('clamped: t is clamped into the domain (NaN gives the start)', () => {
+    expect(Array.from(c.evaluateClamped(-5))).toEqual(pts[0]);
+    expect(Array.from(c.evaluateClamped(NaN))).toEqual(pts[0]);
+    expect(distInf(c.evaluateClamped(1e9), pts[4]!)).toBeLessThanOrEqual(1e-14);
+  });
+  it('unchecked: extrapolates the end polynomials; an interior knot belongs to the segment on its right', () => {
+    expect(c.locate(c.knots[2]!).segment).toBe(2);
+    expect(c.locate(c.domainEnd()).segment).toBe(3);
+    expect(c.locate(-1).w).toBeLessThan(0);
+  });
+  it('sample() checks its arguments', () => {
+    expect(c.sampleCount(10)).toBe(41);
+    expect(c.sample(10).length).toBe(82);
+    expect(thrown(() => c.sample(0)).message).toMatch(/perSegment must be a positive integer, got 0/);
+    expect(thrown(() => c.sample(10, new Float64Array(81))).code).toBe(Status.sizeMismatch);
+    expect(c.trySample(10, new Float64Array(81))).toBe(Status.sizeMismatch);
+    expect(c.trySample(2.5, new Float64Array(82))).toBe(Status.badParameter);
+  });
+  it('segment() and loopFree() check the index', () => {
+    expect(() => c.segment(4)).toThrow(RangeError);
+    expect(() => c.loopFree(-1)).toThrow(RangeError);
+  });
+});
+
+// One-shot evaluation (Table 1's setting) equals the curve on interior segments.
+describe('one-shot functions (oneshot.hpp)', () => {
+  it('equal the curve segments on interior segments', () => {
+    const u = rng(seed + 20);
+    for (let it = 0; it < count; ++it) {
+      const p = Array.from({ length: 6 }, () => randomPoint(u, 3));
+      const alpha = 0.25 + 0.01 * it, beta = 0.1 * (it % 15);
+      const tu = new ThreePointSpline(p, { alpha }), tr = new ThreePointSpline(p, { beta });
+      const cu = new CatmullRomSpline(p, { alpha }), cr = new CatmullRomSpline(p, { beta });
+      for (let r = 1; r + 2 < p.length; ++r)
+        for (let w = 0; w <= 1.0; w += 0.125) {
+          const tol = 1e-12 * 20;
+          expect(distInf(threePointAt(p[r - 1]!, p[r]!, p[r + 1]!, w, alpha), tu.segments[r]!.positionAt(w))).toBeLessThanOrEqual(tol);
+          expect(distInf(threePointRecursiveAt(p[r - 1]!, p[r]!, p[r + 1]!, w, beta), tr.segments[r]!.positionAt(w))).toBeLessThanOrEqual(tol);
+          expect(distInf(catmullRomAt(p[r - 1]!, p[r]!, p[r + 1]!, p[r + 2]!, w, alpha), cu.segments[r]!.positionAt(w))).toBeLessThanOrEqual(tol);
+          expect(distInf(catmullRomRecursiveAt(p[r - 1]!, p[r]!, p[r + 1]!, p[r + 2]!, w, beta), cr.segments[r]!.positionAt(w))).toBeLessThanOrEqual(tol);
+        }
+    }
+  });
+});
+
+describe('package', () => {
+  it('has the version of include/threepoint/version.hpp', () => {
+    const hpp = readFileSync(new URL('../../include/threepoint/version.hpp', import.meta.url), 'utf8');
+    expect(hpp).toContain(`#define THREEPOINT_VERSION_STRING "${version}"`);
+    const pkg = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8')) as { version: string };
+    expect(pkg.version).toBe(version);
+  });
+});

@@ -1,0 +1,352 @@
+// The real-time stream: equals the batch curve, C1 across joins, retargets and late rejoins, a
+// rejected call changes nothing, and the hot path allocates nothing. Mirrors tests/cpp/test_stream.cpp.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  CatmullRomSpline, InvalidInput, Status, Stream, ThreePointSpline, dot, makeKinematics,
+  type StreamOptions,
+} from '../src/index.js';
+import { count, distInf, fcParams, point, points, randomPoint, rng, seed, segScale } from './helpers.js';
+
+interface Method { rule: 'threePoint' | 'catmullRom'; knots: 'uniform' | 'power' | 'times'; value: number; name: string }
+const methods: Method[] = [
+  { rule: 'threePoint', knots: 'uniform', value: 1.0, name: 'tps uniform' },
+  { rule: 'threePoint', knots: 'uniform', value: 0.7, name: 'tps alpha 0.7' },
+  { rule: 'threePoint', knots: 'power', value: 0.5, name: 'tps beta 0.5' },
+  { rule: 'threePoint', knots: 'times', value: 0, name: 'tps times' },
+  { rule: 'catmullRom', knots: 'uniform', value: 0.5, name: 'cr uniform' },
+  { rule: 'catmullRom', knots: 'power', value: 0.5, name: 'cr centripetal' },
+  { rule: 'catmullRom', knots: 'times', value: 0, name: 'cr times' },
+];
+
+function optionsOf(m: Method, extra: StreamOptions = {}): StreamOptions {
+  const o: StreamOptions = { dim: 3, rule: m.rule, knots: m.knots, ...extra };
+  if (m.knots === 'uniform') o.alpha = m.value;
+  if (m.knots === 'power') o.beta = m.value;
+  return o;
+}
+function batchOf(m: Method, pts: number[][], times: number[]) {
+  const o = m.knots === 'uniform' ? { alpha: m.value } : m.knots === 'power' ? { beta: m.value } : { times };
+  return m.rule === 'threePoint' ? new ThreePointSpline(pts, o) : new CatmullRomSpline(pts, o);
+}
+const push = (s: Stream, p: ArrayLike<number>, t: number): Status => (s.timed() ? s.push(p, t) : s.push(p));
+const retarget = (s: Stream, p: ArrayLike<number>, at: number, t: number): Status =>
+  (s.timed() ? s.retarget(p, at, t) : s.retarget(p, at));
+
+// Position and velocity continuous across every join the stream has kept.
+function expectC1(s: Stream, where: string): void {
+  for (let i = 1; i < s.segments(); ++i) {
+    const a = s.segment(i - 1), b = s.segment(i);
+    const S = Math.max(segScale(a), segScale(b));
+    expect(Math.abs(a.t1() - b.t0), where).toBeLessThanOrEqual(1e-12 * Math.max(1, Math.abs(b.t0)));
+    expect(distInf(a.positionAt(1), b.positionAt(0)), `${where} join ${i}`).toBeLessThanOrEqual(1e-12 * S);
+    expect(distInf(a.velocityAt(1), b.velocityAt(0)), `${where} join ${i}`).toBeLessThanOrEqual(1e-12 * S * Math.max(a.invH, b.invH));
+  }
+}
+
+interface Snapshot { pushed: number; segments: number; ready: number; newest: number; clock: number; coeffs: number[] }
+function snap(s: Stream): Snapshot {
+  const coeffs: number[] = [];
+  for (let i = 0; i < s.segments(); ++i) coeffs.push(...s.segment(i).c, s.segment(i).t0, s.segment(i).h);
+  return { pushed: s.pushed(), segments: s.segments(), ready: s.readyUntil(), newest: s.newestKnot(), clock: s.clock(), coeffs };
+}
+
+describe.each(methods)('stream: $name', (m) => {
+  it('equals the batch curve up to readyUntil(), and after finish() over the whole domain', () => {
+    fc.assert(fc.property(points(3, 3, 12), (pts) => {
+      const n = pts.length;
+      const times = pts.map((_, i) => 0.5 * i + 0.3 * Math.sin(i * i));
+      const s = new Stream(optionsOf(m, { history: 64 }));
+      for (let i = 0; i < n; ++i) expect(push(s, pts[i]!, times[i]!)).toBe(Status.ok);
+      const c = batchOf(m, pts, times);
+      expect(s.latencyPoints()).toBe(m.rule === 'threePoint' ? 0 : 1);
+      const check = (ready: number): void => {
+        const got = makeKinematics(3), want = makeKinematics(3);
+        for (let k = 0; k <= 100; ++k) {
+          const t = c.domainBegin() + (ready - c.domainBegin()) * k / 100;
+          expect(s.peek(t, got)).toBe(Status.ok);
+          c.kinematicsUnchecked(t, want);
+          const seg = c.segments[c.locate(t).segment]!;
+          const S = segScale(seg);
+          expect(distInf(got.position, want.position), `t=${t}`).toBeLessThanOrEqual(1e-12 * S);
+          expect(distInf(got.velocity, want.velocity), `t=${t}`).toBeLessThanOrEqual(1e-12 * S * seg.invH);
+        }
+      };
+      const ready = s.readyUntil();
+      const want = c.knots[n - 1 - s.latencyPoints()]!;
+      expect(Math.abs(ready - want)).toBeLessThanOrEqual(1e-12 * (1 + Math.abs(ready)));
+      check(ready);
+      // TPS: no look-ahead, final up to the newest point; CR lags one interval
+      if (m.rule === 'threePoint') expect(s.lag()).toBe(0);
+      else expect(s.lag()).toBeGreaterThanOrEqual(0);
+      expect(s.finish()).toBe(Status.ok);
+      expect(s.lag()).toBe(0);
+      expect(Math.abs(s.readyUntil() - c.domainEnd())).toBeLessThanOrEqual(1e-12 * (1 + Math.abs(c.domainEnd())));
+      check(s.readyUntil());
+    }), fcParams);
+  });
+
+  // Random push / sample / retarget sequences, with the clock sometimes ahead of the data.
+  it('stays C1 across joins, retargets and late points in random sequences', () => {
+    const u = rng(seed + 11);
+    let retargets = 0, late = 0;
+    for (let it = 0; it < count; ++it) {
+      const s = new Stream(optionsOf(m, { history: 64 }));
+      let dataT = 0, clock = 0;
+      const k = makeKinematics(3);
+      for (let step = 0; step < 40; ++step) {
+        const r = u();
+        if (r < 0.5 || s.pushed() < 3) {
+          dataT += 0.2 + u();
+          let p = randomPoint(u, 3);
+          if (u() < 0.1 && s.pushed() > 0) { // a repeated point
+            s.peek(s.newestKnot(), k);
+            p = Array.from(k.position);
+          }
+          const wasLate = s.clock() > s.readyUntil();
+          if (push(s, p, dataT) === Status.ok && wasLate) ++late;
+        } else if (r < 0.85) {
+          // the clock advances; sometimes past the ready end (a late point)
+          clock = Math.max(clock, s.clock());
+          clock += (s.readyUntil() - clock) * u() + (u() < 0.2 ? 0.5 : 0);
+          expect(s.sample(Math.max(clock, s.domainBegin()), k)).toBe(Status.ok);
+          expect(k.position.every(Number.isFinite) && k.velocity.every(Number.isFinite)).toBe(true);
+        } else {
+          const lo = Math.max(s.clock(), s.domainBegin());
+          const at = lo + 0.3 * u() * (Math.max(s.readyUntil(), lo) - lo);
+          dataT = Math.max(dataT, at) + 0.5;
+          if (retarget(s, randomPoint(u, 3), at, dataT) === Status.ok) ++retargets;
+        }
+        expectC1(s, `sequence ${it} step ${step}`);
+      }
+    }
+    // the sequences did exercise what they are meant to
+    expect(retargets).toBeGreaterThan(count / 2);
+    expect(late).toBeGreaterThan(count / 8);
+  });
+
+  it('retarget keeps C1 at any point of the current segment, and later pushes continue C1 (fast-check)', () => {
+    fc.assert(fc.property(points(3, 3, 8), fc.integer({ min: 1, max: 99 }), point(3), point(3), (pts, pct, target, after) => {
+      const s = new Stream(optionsOf(m, { history: 64 }));
+      pts.forEach((p, i) => push(s, p, i));
+      if (s.segments() === 0) return; // every point repeated under the power rule: nothing to retarget in
+      const seg = s.segment(s.segments() - 1);
+      const at = seg.t0 + (pct / 100) * seg.h;
+      const before = makeKinematics(3), got = makeKinematics(3);
+      expect(s.sample(at, before)).toBe(Status.ok);
+      expect(retarget(s, target, at, at + 1)).toBe(Status.ok);
+      expect(s.peek(at, got)).toBe(Status.ok);
+      const S = Math.max(1, segScale(seg));
+      expect(distInf(before.position, got.position)).toBeLessThanOrEqual(1e-13 * S);
+      expect(distInf(before.velocity, got.velocity)).toBeLessThanOrEqual(1e-12 * S * seg.invH);
+      expect(push(s, after, at + 2)).toBe(Status.ok);
+      expect(s.finish()).toBe(Status.ok);
+      expect(distInf(s.segment(s.segments() - 1).end(), after)).toBeLessThanOrEqual(1e-12 * (1 + Math.max(...after.map(Math.abs))));
+      expectC1(s, 'after retarget and push');
+    }), fcParams);
+  });
+
+  it('retargets C1, repeatedly within one segment, and reaches the new target', () => {
+    const s = new Stream(optionsOf(m));
+    const pts = [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 1]];
+    for (let i = 0; i < 4; ++i) expect(push(s, pts[i]!, i)).toBe(Status.ok);
+    const k0 = s.segment(s.segments() - 1).t0, k1 = s.readyUntil();
+    const before = makeKinematics(3), after = makeKinematics(3), end = makeKinematics(3);
+    let at = k0 + 0.3 * (k1 - k0);
+    for (let rep = 0; rep < 3; ++rep) {
+      expect(s.sample(at, before)).toBe(Status.ok);
+      const target = [2.0 + rep, -1.0, 0.5];
+      expect(retarget(s, target, at, at + 1.0)).toBe(Status.ok);
+      expect(s.peek(at, after)).toBe(Status.ok);
+      expect(distInf(before.position, after.position)).toBeLessThanOrEqual(1e-14);
+      expect(distInf(before.velocity, after.velocity)).toBeLessThanOrEqual(1e-12);
+      if (m.rule === 'catmullRom') expect(push(s, [4, 0, 0], at + 2.0)).toBe(Status.ok); // CR needs the point after the target
+      expect(s.peek(s.readyUntil(), end)).toBe(Status.ok);
+      expect(distInf(end.position, target), 'reaches the new target').toBeLessThanOrEqual(1e-12);
+      expectC1(s, 'after retarget');
+      at = at + 0.25 * (s.readyUntil() - at);
+    }
+    // rejected: before the clock, and past the current segment
+    expect(retarget(s, [0, 0, 0], s.clock() - 0.1, 99)).toBe(Status.outOfDomain);
+    expect(retarget(s, [0, 0, 0], s.readyUntil() + 50, 99)).toBe(Status.outOfDomain);
+  });
+
+  it('past the newest point extrapolates along the end tangent, holds at P + m H / 2, and rejoins', () => {
+    const s = new Stream(optionsOf(m, { horizon: 0.5 }));
+    for (let i = 0; i < 4; ++i) expect(push(s, [i, i % 2, 0], i)).toBe(Status.ok);
+    const end = s.readyUntil();
+    const k0 = makeKinematics(3), k1 = makeKinematics(3), k2 = makeKinematics(3), again = makeKinematics(3);
+    expect(s.sample(end, k0)).toBe(Status.ok);
+    expect(s.sample(end + 0.25, k1)).toBe(Status.ok);
+    expect(dot(k1.velocity, k0.velocity, 3), 'continues along the end tangent').toBeGreaterThan(0);
+    expect(s.sample(end + 2.0, k2)).toBe(Status.ok);
+    expect(Array.from(k2.velocity), 'holds after the horizon').toEqual([0, 0, 0]);
+    const hold = Array.from(k2.position);
+    expect(distInf(hold, k0.position.map((x, i) => x + 0.25 * k0.velocity[i]!)), 'stops at P + m H / 2').toBeLessThanOrEqual(1e-12);
+    expect(push(s, [5, 0, 0], 10.0)).toBe(Status.ok);
+    if (m.rule === 'catmullRom') expect(push(s, [6, 1, 0], 11.0)).toBe(Status.ok);
+    expect(s.peek(end + 2.0, again)).toBe(Status.ok);
+    expect(distInf(again.position, hold), 'the past output is kept').toBeLessThanOrEqual(1e-12);
+    expectC1(s, 'after rejoin');
+  });
+
+  // Valid and invalid calls at random: no NaN, bounded output, rejected calls change nothing.
+  it('a rejected call leaves the state exactly as it was (fuzz)', () => {
+    const u = rng(seed + 12);
+    let rejected = 0, accepted = 0;
+    const s = new Stream(optionsOf(m));
+    let dataT = 0, maxIn = 1;
+    const k = makeKinematics(3), out = new Float64Array(3);
+    const steps = 50 * count;
+    for (let i = 0; i < steps; ++i) {
+      const r = u();
+      const p = randomPoint(u, 3);
+      maxIn = Math.max(maxIn, ...p.map(Math.abs));
+      if (u() < 0.1) p[Math.floor(u() * 3)] = NaN;
+      let t = dataT + (u() < 0.15 ? -0.5 : 0.1 + u());
+      if (u() < 0.05) t = NaN;
+      const before = snap(s);
+      let st: Status;
+      if (r < 0.45) {
+        st = push(s, p, t);
+        if (st === Status.ok) dataT = t;
+      } else if (r < 0.52) {
+        st = s.timed() ? s.push(p) : s.push(p, t); // the wrong overload
+      } else if (r < 0.55) {
+        st = s.push(p.slice(0, 2), t); // the wrong dimension
+      } else if (r < 0.9) {
+        const at = s.domainBegin() + u() * 1.3 * (s.newestKnot() + 1 - s.domainBegin());
+        const der = u() < 0.05 ? 3 : Math.floor(u() * 3);
+        st = s.evaluate(at, der, out);
+        if (st === Status.ok) {
+          expect(s.peek(at, k)).toBe(Status.ok);
+          const finite = [k.position, k.velocity, k.acceleration].every((v) => v.every(Number.isFinite));
+          expect(finite && k.position.every((x) => Math.abs(x) <= 50 * maxIn), `output at ${at}`).toBe(true);
+        }
+      } else {
+        const at = s.clock() + (u() - 0.2) * 0.5;
+        st = retarget(s, p, at, t);
+        if (st === Status.ok && s.timed()) dataT = Math.max(dataT, t);
+      }
+      if (st === Status.ok) ++accepted;
+      else {
+        ++rejected;
+        expect(snap(s), `rejected with ${st}`).toEqual(before);
+      }
+      expectC1(s, 'fuzz');
+    }
+    expect(accepted).toBeGreaterThan(steps / 4);
+    expect(rejected).toBeGreaterThan(steps / 20);
+  });
+});
+
+describe('stream: bad input', () => {
+  it('returns the C++ statuses and keeps its state', () => {
+    const s = new Stream({ dim: 3, knots: 'times' });
+    const k = makeKinematics(3);
+    expect(s.peek(0, k)).toBe(Status.notReady);
+    expect(s.retarget([0, 0, 0], 0, 1)).toBe(Status.notReady);
+    expect(s.push([0, 0, 0], 1.0)).toBe(Status.ok);
+    expect(s.push([1, 0, 0], 2.0)).toBe(Status.ok);
+    const before = snap(s);
+    expect(s.push([1, 1, 0], 2.0)).toBe(Status.notIncreasing);
+    expect(s.push([1, 1, 0], 1.5)).toBe(Status.notIncreasing);
+    expect(s.push([NaN, 1, 0], 3.0)).toBe(Status.notFinite);
+    expect(s.push([1, 1, 0], NaN)).toBe(Status.notFinite);
+    expect(s.push([1, 1, 0])).toBe(Status.badParameter);
+    expect(s.push([1, 1], 3.0)).toBe(Status.sizeMismatch);
+    expect(s.evaluate(1.5, 3, new Float64Array(3))).toBe(Status.badParameter);
+    expect(s.evaluate(1.5, 0, new Float64Array(2))).toBe(Status.sizeMismatch);
+    expect(s.evaluate(0.5, 0, new Float64Array(3))).toBe(Status.outOfDomain);
+    expect(s.evaluate(NaN, 0, new Float64Array(3))).toBe(Status.notFinite);
+    expect(snap(s)).toEqual(before);
+    expect(s.pushed()).toBe(2);
+    expect(s.readyUntil()).toBe(2.0);
+  });
+
+  it('the throwing variants name the argument and keep the state', () => {
+    const s = new Stream({ dim: 2, knots: 'times' });
+    s.pushOrThrow([0, 0], 1);
+    s.pushOrThrow([1, 0], 2);
+    const before = snap(s);
+    const thrown = (f: () => void): InvalidInput => {
+      try { f(); } catch (e) { return e as InvalidInput; }
+      throw new Error('did not throw');
+    };
+    let e = thrown(() => s.pushOrThrow([1, 1], 2));
+    expect(e).toBeInstanceOf(InvalidInput);
+    expect(e).toBeInstanceOf(Error);
+    expect(e.code).toBe(Status.notIncreasing);
+    expect(e.message).toMatch(/time = 2 must be later than the previous time 2/);
+    e = thrown(() => s.pushOrThrow([NaN, 1], 3));
+    expect(e.code).toBe(Status.notFinite);
+    expect(e.message).toMatch(/p = \[NaN, 1\] is not finite/);
+    e = thrown(() => s.pushOrThrow([1, 1, 1], 3));
+    expect(e.code).toBe(Status.sizeMismatch);
+    expect(e.message).toMatch(/p must have 2 coordinates, got 3/);
+    e = thrown(() => s.pushOrThrow([1, 1]));
+    expect(e.message).toMatch(/needs time/);
+    e = thrown(() => s.retargetOrThrow([1, 1], 0.5, 3));
+    expect(e.code).toBe(Status.outOfDomain);
+    expect(e.message).toMatch(/at = 0.5/);
+    expect(snap(s)).toEqual(before);
+  });
+
+  it('rejects bad options at construction, naming them', () => {
+    expect(() => new Stream({ knots: 'power', beta: -1 })).toThrow(/beta/);
+    expect(() => new Stream({ alpha: NaN })).toThrow(/alpha/);
+    expect(() => new Stream({ history: 3 })).toThrow(/history/);
+    expect(() => new Stream({ catchUp: 0 })).toThrow(/catchUp/);
+    expect(() => new Stream({ timeScale: 0 })).toThrow(/timeScale/);
+    expect(() => new Stream({ dim: 0 })).toThrow(/dim/);
+    expect(() => new Stream({ start: { kind: 'tangent', tangent: [1] } })).toThrow(/start\.tangent/);
+    expect(() => new Stream({ end: { kind: 'tangent', tangent: [1, Infinity] } })).toThrow(/end tangent/);
+    expect(() => new Stream({ rule: 'bezier' as never })).toThrow(/rule/);
+    try { new Stream({ knots: 'power', beta: -1 }); } catch (e) { expect((e as InvalidInput).code).toBe(Status.badParameter); }
+  });
+});
+
+// The hot paths allocate nothing: over a million calls, not one garbage collection. The times are
+// boxed once beforehand (a double passed to a call that is not inlined is boxed by the engine: the
+// caller's cost, not the library's), and the loop writes only into typed arrays.
+describe('allocation', () => {
+  it('Stream.evaluate / peek with an out-parameter, Curve.sample and evaluate into preallocated arrays', async () => {
+    const { PerformanceObserver } = await import('node:perf_hooks');
+    const s = new Stream({ dim: 2, rule: 'catmullRom', knots: 'power', beta: 0.5 });
+    for (let i = 0; i < 20; ++i) s.push([Math.cos(i), Math.sin(i) + 0.1 * i]);
+    const cv = new ThreePointSpline(Array.from({ length: 50 }, (_, i) => [Math.cos(i), Math.sin(2 * i)]), { beta: 0.5 });
+    const buf = new Float64Array(cv.sampleCount(100) * 2);
+    const out = new Float64Array(2), k = makeKinematics(2);
+    const boxed = (f: (i: number) => number): unknown[] => {
+      const a: unknown[] = ['tagged elements'];
+      a.pop();
+      for (let i = 0; i < 997; ++i) a.push(f(i));
+      return a;
+    };
+    const lo = s.domainBegin(), span = s.newestKnot() + 1 - lo;
+    const ts = boxed((i) => lo + span * (i / 997)) as number[];
+    const tc = boxed((i) => cv.domainEnd() * (i / 997)) as number[];
+    const calls: Record<string, (n: number) => void> = {
+      'Stream.evaluate(t, d, out)': (n) => { for (let i = 0; i < n; ++i) s.evaluate(ts[i % 997]!, i % 3, out); },
+      'Stream.peek(t, out)': (n) => { for (let i = 0; i < n; ++i) s.peek(ts[i % 997]!, k); },
+      'Curve.evaluateUnchecked(t, d, out)': (n) => { for (let i = 0; i < n; ++i) cv.evaluateUnchecked(tc[i % 997]!, i % 3, out); },
+      'Curve.sample(100, out, d)': (n) => { for (let i = 0; i < n; i += 100) cv.sample(100, buf, i % 3); },
+    };
+    const gcs: number[] = [];
+    const obs = new PerformanceObserver((list) => { for (const e of list.getEntries()) gcs.push(e.startTime); });
+    obs.observe({ entryTypes: ['gc'] });
+    for (const [name, f] of Object.entries(calls)) {
+      f(300000); // warm up: let the JIT compile
+      await new Promise((r) => setTimeout(r, 50)); // a collection already under way is not ours
+      gcs.length = 0;
+      const t0 = performance.now();
+      f(1000000);
+      const t1 = performance.now();
+      await new Promise((r) => setTimeout(r, 50));
+      // 1e6 calls allocating even one 16-byte object each would be 16 MB: several scavenges
+      expect(gcs.filter((t) => t >= t0 && t <= t1).length, `garbage collections during 1e6 calls of ${name}`).toBe(0);
+    }
+    obs.disconnect();
+    expect(out.every(Number.isFinite) && buf.every(Number.isFinite) && k.position.every(Number.isFinite)).toBe(true);
+  });
+});

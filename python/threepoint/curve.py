@@ -1,0 +1,226 @@
+"""Batch curves: ThreePointSpline and CatmullRomSpline over the C++ core's spline<T, N> / curve<T, N>.
+
+Every value comes from one C++ call; this module only converts arguments (docs/python.md).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal, overload
+
+import numpy as np
+
+from . import _args
+from ._core import Curve as _CoreCurve
+
+Outside = Literal["raise", "clamp", "extrapolate"]
+End = Any  # "extend", "zero" or a tangent vector of dim coordinates
+
+
+class Curve:
+    """An evaluated curve: control points, knots and one cubic Hermite segment per pair of points.
+
+    Segment ``r`` spans ``[knots[r], knots[r+1]]``. Derivatives are taken with respect to the
+    curve's own parameter (uniform ``u``, recursive ``v`` or time), in which the curve is C1.
+    Build one with :class:`ThreePointSpline` or :class:`CatmullRomSpline`.
+    """
+
+    __slots__ = ("_c", "_points", "_knot_rule", "_values")
+
+    _method = "tps"
+    _default_alpha = 1.0
+
+    def __init__(
+        self,
+        points: Any,
+        alpha: Any = None,
+        beta: Any = None,
+        times: Any = None,
+        *,
+        start: End = "extend",
+        end: End = "extend",
+    ) -> None:
+        pts = _args.as_points(points)
+        rule, given = _args.knot_rule(alpha, beta, times)
+        raw = {"alpha": alpha, "beta": beta, "times": times}.get(given) if given else self._default_alpha
+        values = _args.as_values(raw, given or "alpha")
+        per_segment = rule != "times" and np.ndim(raw) == 1
+        dim = pts.shape[1]
+        start_kind, start_tangent = _args.end_condition(start, "start", dim)
+        end_kind, end_tangent = _args.end_condition(end, "end", dim)
+        self._c = _CoreCurve(pts, self._method, rule, values, per_segment, start_kind, start_tangent, end_kind, end_tangent)
+        self._points = np.array(pts, copy=True)
+        self._points.setflags(write=False)
+        self._knot_rule = rule
+        self._values = values
+
+    # ---- what the curve is -------------------------------------------------------------------
+    @property
+    def method(self) -> str:
+        """'tps' (Three-Point-Spline) or 'catmull_rom'."""
+        return self._c.method
+
+    @property
+    def knot_rule(self) -> str:
+        """'uniform' (alpha), 'power' (beta) or 'times'."""
+        return self._knot_rule
+
+    @property
+    def parameter_values(self) -> np.ndarray:
+        """The alpha, beta or time values the curve was built with (one, or one per segment / point)."""
+        return self._values.copy()
+
+    @property
+    def points(self) -> np.ndarray:
+        """The control points, shape (n, dim), read-only."""
+        return self._points
+
+    @property
+    def dim(self) -> int:
+        return self._c.dim
+
+    @property
+    def dtype(self) -> np.dtype:
+        """float32 or float64: the scalar of the points, used for every computation."""
+        return np.dtype(np.float32 if self._c.is_float32 else np.float64)
+
+    @property
+    def segment_count(self) -> int:
+        """n - 1."""
+        return self._c.segment_count
+
+    @property
+    def knots(self) -> np.ndarray:
+        """(n,) the parameter value at each control point."""
+        return self._c.knots()
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        """(knots[0], knots[-1])."""
+        return self._c.domain
+
+    @property
+    def tangents(self) -> np.ndarray:
+        """(n, dim) the first derivative at each knot (one-valued: the curve is C1)."""
+        return self._c.evaluate(self._c.knots(), 1, "raise")
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """(n-1, 4, dim) Horner coefficients of each segment in its local w = (t - knots[r]) / h_r."""
+        return self._c.coefficients()
+
+    @property
+    def loop_free(self) -> np.ndarray:
+        """(n-1,) bool: True where a proof rules out a loop inside the segment (docs/math.md sect. 3)."""
+        return self._c.loop_free()
+
+    # ---- evaluation --------------------------------------------------------------------------
+    def evaluate(self, t: Any, derivative: int = 0, *, outside: Outside = "raise") -> np.ndarray:
+        """Position (derivative 0), velocity (1) or acceleration (2) at t.
+
+        t is a number (result shape (dim,)) or an array of any shape (result t.shape + (dim,)), in
+        knot space. ``outside`` says what happens to t outside ``domain``: 'raise' (InvalidInput,
+        also for NaN), 'clamp' into the domain, or 'extrapolate' the end polynomials. At an interior
+        knot the second derivative is two-valued; the right-hand value is returned.
+        """
+        d = _args.as_index(derivative, "derivative")
+        ta = _args.t_array(t)
+        out = self._c.evaluate(ta.reshape(-1), d, outside)
+        return out.reshape(ta.shape + (self.dim,))
+
+    def __call__(self, t: Any, derivative: int = 0, *, outside: Outside = "raise") -> np.ndarray:
+        """Same as :meth:`evaluate`."""
+        return self.evaluate(t, derivative, outside=outside)
+
+    def kinematics(self, t: Any, *, outside: Outside = "raise") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(position, velocity, acceleration) at t, in one pass."""
+        ta = _args.t_array(t)
+        p, v, a = self._c.kinematics(ta.reshape(-1), outside)
+        shape = ta.shape + (self.dim,)
+        return p.reshape(shape), v.reshape(shape), a.reshape(shape)
+
+    def locate(self, t: Any) -> tuple[np.ndarray, np.ndarray]:
+        """(segment index, local w) of each t; right-continuous, the domain end in the last segment."""
+        ta = _args.t_array(t)
+        seg, w = self._c.locate(ta.reshape(-1))
+        return seg.reshape(ta.shape), w.reshape(ta.shape)
+
+    @overload
+    def sample(self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[False] = ...) -> np.ndarray: ...
+    @overload
+    def sample(
+        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[True]
+    ) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def sample(self, per_segment: int = 100, *, derivative: int = 0, return_t: bool = False):
+        """``per_segment`` points per segment at w = i / per_segment, then the end point: shape
+        (segment_count * per_segment + 1, dim), one C++ call (the paper's Table 1 workload).
+        With ``return_t=True`` returns ``(t, points)``, t being the parameter of each row.
+        """
+        n = _args.as_index(per_segment, "per_segment")
+        d = _args.as_index(derivative, "derivative")
+        return self._c.sample(n, d, bool(return_t))
+
+    # ---- bounds ------------------------------------------------------------------------------
+    @overload
+    def max_chord_deviation(self, *, return_w: Literal[False] = ...) -> np.ndarray: ...
+    @overload
+    def max_chord_deviation(self, *, return_w: Literal[True]) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def max_chord_deviation(self, *, return_w: bool = False):
+        """(n-1,) per segment the exact maximum distance from the line through its two control
+        points: eq. (4) / (10) in closed form for TPS (at w = 1/3), the exact maximum for CR.
+        With ``return_w=True`` returns ``(distance, w)``, w the local parameter of the maximum.
+        """
+        d, w = self._c.max_chord_deviation()
+        return (d, w) if return_w else d
+
+    def chord_distance(self, t: Any, *, outside: Outside = "raise") -> np.ndarray:
+        """Distance of F(t) from the chord line of the segment t belongs to (shape of t)."""
+        ta = _args.t_array(t)
+        return self._c.chord_distance(ta.reshape(-1), outside).reshape(ta.shape)
+
+    def __repr__(self) -> str:
+        vals = self._values
+        v = f"{vals[0]:g}" if vals.size == 1 else f"[{vals.size} values]"
+        name = {"uniform": "alpha", "power": "beta", "times": "times"}[self._knot_rule]
+        return (
+            f"{type(self).__name__}({self._points.shape[0]} points, dim={self.dim}, {name}={v}, "
+            f"dtype={self.dtype.name}, domain=[{self.domain[0]:g}, {self.domain[1]:g}])"
+        )
+
+
+class ThreePointSpline(Curve):
+    """Three-Point-Spline (TPS): each segment uses only its two points and the one before.
+
+    * Interpolation: passes through every control point.
+    * Tangency: backward difference, ``m_r = c q_{r-1}`` (eq. 2; ``c = alpha`` for uniform knots, 1
+      for ``beta`` and ``times``); segment 0 under ``start='extend'`` is the straight chord.
+    * Continuity: C1 in the curve parameter (not C2).
+    * Parametrization: exactly one of ``alpha`` (uniform, eq. 1/2, default 1), ``beta``
+      (recursive, ``h = |D|^beta``, sect. 3) or ``times`` (timestamped knots); alpha and beta may be
+      one value or one per segment.
+    * Start: ``'extend'`` (default), ``'zero'`` (start at rest) or a tangent vector. TPS needs no end
+      condition: it never looks ahead.
+    """
+
+    __slots__ = ()
+    _method = "tps"
+    _default_alpha = 1.0
+
+    def __init__(self, points: Any, alpha: Any = None, beta: Any = None, times: Any = None, *, start: End = "extend"):
+        super().__init__(points, alpha, beta, times, start=start, end="extend")
+
+
+class CatmullRomSpline(Curve):
+    """Catmull-Rom (CR): each segment uses its two points, the one before and the one after.
+
+    * Tangency: three-point (Barry-Goldman) difference, eq. (3) / eq. (9). Uniform ``alpha``
+      (default 0.5, the classic Catmull-Rom), ``beta=0.5`` centripetal, ``beta=1`` chordal, or
+      ``times``.
+    * Start and end: ``'extend'`` (default), ``'zero'`` or a tangent vector each.
+    * Loop-freedom is proven only for centripetal CR (Yuksel, Schaefer & Keyser 2011).
+    """
+
+    __slots__ = ()
+    _method = "catmull_rom"
+    _default_alpha = 0.5

@@ -1,0 +1,215 @@
+"""The real-time stream over the C++ core's stream<T, N> (docs/streaming.md)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _args
+from ._core import Stream as _CoreStream
+
+
+class Stream:
+    """Control points that arrive one at a time become C1 motion, sampled at any moment.
+
+    ``Stream(dim, beta=0.5)`` takes the same options as :class:`ThreePointSpline`: one of
+    ``alpha`` (uniform knots, default 1 for TPS and 0.5 for CR), ``beta`` (power knots) or
+    ``times=True`` (each point comes with its time: ``push(p, time=t)``). ``method='catmull_rom'``
+    gives CR, whose segments are final one point later (``latency_points``).
+
+    A parameter-driven stream (alpha, beta) assigns its knots itself: a segment lasts
+    ``time_scale`` (uniform) or ``time_scale * |D|^beta`` (power). Past ``ready_until`` the output
+    continues along the end tangent, decelerating over ``horizon`` (default: the newest segment's
+    length), then holds. ``start`` (and, for CR, ``end``, used by :meth:`finish`) are 'extend',
+    'zero' or a tangent vector, as for the batch curves. ``retarget(p, at=t)`` changes the next point during an ongoing segment
+    (paper sect. 4), C1 by default (``retarget_beta0 > 0``: G1). Every rejected call raises
+    :class:`threepoint.InvalidInput` (a ValueError naming the problem) and leaves the stream as it was.
+    """
+
+    __slots__ = ("_s",)
+
+    def __init__(
+        self,
+        dim: int,
+        alpha: float | None = None,
+        beta: float | None = None,
+        times: bool | None = None,
+        *,
+        method: str = "tps",
+        dtype: Any = np.float64,
+        time_scale: float = 1.0,
+        start: Any = "extend",
+        end: Any = "extend",
+        horizon: float = 0.0,
+        retarget_beta0: float = 0.0,
+        catch_up: float = 0.5,
+        history: int = 16,
+    ) -> None:
+        d = _args.as_index(dim, "dim")
+        m = _args.method_name(method)
+        if times is not None and not isinstance(times, (bool, np.bool_)):
+            raise TypeError("times: a Stream takes times=True; the times arrive with push(p, time=...)")
+        rule, _ = _args.knot_rule(alpha, beta, times if times else None)
+        try:
+            dt = np.dtype(dtype)
+        except TypeError:
+            raise TypeError(f"dtype: {dtype!r} is not a dtype; pass float64 or float32") from None
+        if dt not in _args.FLOAT_DTYPES:
+            raise TypeError(f"dtype: {dt} is not supported; pass float64 or float32")
+        a = _args.as_number(alpha, "alpha") if alpha is not None else (1.0 if m == "tps" else 0.5)
+        b = _args.as_number(beta, "beta") if beta is not None else 0.5
+        start_kind, start_tangent = _args.end_condition(start, "start", d) if 1 <= d <= 4 else ("extend", None)
+        end_kind, end_tangent = _args.end_condition(end, "end", d) if 1 <= d <= 4 else ("extend", None)
+        hist = _args.as_index(history, "history")
+        if hist < 0:
+            raise ValueError(f"history: must be at least 4 segments, got {hist}")
+        self._s = _CoreStream(
+            d,
+            dt == np.float32,
+            m,
+            rule,
+            a,
+            b,
+            _args.as_number(time_scale, "time_scale"),
+            start_kind,
+            start_tangent,
+            end_kind,
+            end_tangent,
+            _args.as_number(horizon, "horizon"),
+            _args.as_number(retarget_beta0, "retarget_beta0"),
+            _args.as_number(catch_up, "catch_up"),
+            hist,
+        )
+
+    # ---- input -------------------------------------------------------------------------------
+    def push(self, p: Any, time: float | None = None) -> None:
+        """Append a point (with its time for a timestamped stream)."""
+        self._s.push(_args.as_vector(p, "p", self.dim), None if time is None else _args.as_number(time, "time"))
+
+    def push_many(self, points: Any, times: Any = None) -> int:
+        """Push the rows of ``points`` (n, dim) in one C++ loop; stops at the first rejected row,
+        naming it (the rows before it stay pushed). Returns n."""
+        pts = _args.as_points(points)
+        ts = None if times is None else _args.as_values(times, "times")
+        return self._s.push_many(pts, ts)
+
+    def retarget(self, p: Any, at: float, time: float | None = None) -> None:
+        """Stop the current segment at ``at`` and continue from the position and velocity there
+        toward ``p`` (eq. 12 / 13). ``at`` must not precede the clock and must lie in the segment
+        the clock is in. For a timestamped stream, ``time`` is the time of ``p``."""
+        self._s.retarget(
+            _args.as_vector(p, "p", self.dim),
+            _args.as_number(at, "at"),
+            None if time is None else _args.as_number(time, "time"),
+        )
+
+    def finish(self) -> None:
+        """The input has ended: for CR, the segment toward the newest point becomes final with the
+        ``end`` condition, as the batch curve's last segment (a TPS stream is final already).
+        Points pushed afterwards continue from there."""
+        self._s.finish()
+
+    def reset(self) -> None:
+        """Forget every point (the options stay)."""
+        self._s.reset()
+
+    # ---- output ------------------------------------------------------------------------------
+    def evaluate(self, t: Any, derivative: int = 0) -> np.ndarray:
+        """Position (0), velocity (1) or acceleration (2) at t (a number or an array), advancing the
+        clock to the latest t. Past ``ready_until`` the values are the C1 tail, not yet final."""
+        return self._eval(t, derivative, True)
+
+    def peek(self, t: Any, derivative: int = 0) -> np.ndarray:
+        """Like :meth:`evaluate`, without moving the clock."""
+        return self._eval(t, derivative, False)
+
+    def kinematics(self, t: Any, *, advance: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(position, velocity, acceleration) at t; ``advance=False`` leaves the clock alone."""
+        ta = _args.t_array(t)
+        p, v, a = self._s.kinematics(ta.reshape(-1), bool(advance))
+        shape = ta.shape + (self.dim,)
+        return p.reshape(shape), v.reshape(shape), a.reshape(shape)
+
+    def _eval(self, t: Any, derivative: int, advance: bool) -> np.ndarray:
+        d = _args.as_index(derivative, "derivative")
+        ta = _args.t_array(t)
+        return self._s.evaluate(ta.reshape(-1), d, advance).reshape(ta.shape + (self.dim,))
+
+    def segment_data(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The retained final segments, oldest first: (t0 (m,), h (m,), Horner coefficients (m, 4, dim))."""
+        return self._s.segment_data()
+
+    def segment_ends(self) -> np.ndarray:
+        """The end point of each retained final segment, (m, dim), oldest first."""
+        return self._s.segment_ends()
+
+    # ---- state -------------------------------------------------------------------------------
+    @property
+    def dim(self) -> int:
+        return self._s.dim
+
+    @property
+    def dtype(self) -> np.dtype:
+        return np.dtype(np.float32 if self._s.is_float32 else np.float64)
+
+    @property
+    def method(self) -> str:
+        return self._s.method
+
+    @property
+    def timed(self) -> bool:
+        """True for a timestamped stream (times=True)."""
+        return self._s.timed
+
+    @property
+    def ready(self) -> bool:
+        """True once a point has arrived."""
+        return self._s.ready
+
+    @property
+    def pushed(self) -> int:
+        """Points accepted so far (retargets included)."""
+        return self._s.pushed
+
+    @property
+    def segments(self) -> int:
+        """Final segments retained (at most ``history``)."""
+        return self._s.segments
+
+    @property
+    def latency_points(self) -> int:
+        """Points a segment needs beyond its end point before it is final: TPS 0, CR 1."""
+        return self._s.latency_points
+
+    @property
+    def ready_until(self) -> float:
+        """The curve is final up to this parameter value."""
+        return self._s.ready_until
+
+    @property
+    def newest_knot(self) -> float:
+        """The knot of the newest point (for CR one interval past ready_until)."""
+        return self._s.newest_knot
+
+    @property
+    def lag(self) -> float:
+        """newest_knot - ready_until."""
+        return self._s.lag
+
+    @property
+    def clock(self) -> float:
+        """The latest t evaluated (-inf before the first evaluation)."""
+        return self._s.clock
+
+    @property
+    def domain_begin(self) -> float:
+        """The earliest t that can still be evaluated."""
+        return self._s.domain_begin
+
+    def __repr__(self) -> str:
+        kind = "times" if self.timed else "parameter-driven"
+        return (
+            f"Stream(dim={self.dim}, method={self.method!r}, {kind}, dtype={self.dtype.name}, "
+            f"pushed={self.pushed}, ready_until={self.ready_until:g})"
+        )
