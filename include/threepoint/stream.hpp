@@ -73,29 +73,17 @@ class stream {
   // as the batch curve's last segment. TPS has nothing pending. Later pushes continue from there.
   status finish() noexcept {
     if (!has_pending_) return status::ok;
-    if (has_clock_ && clock_ > ka_) {  // the output already ran past the anchor: rejoin first
-      const point_type from = tail_at(clock_).position;
-      T hp = 0;
-      const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
-      if (s != status::ok) return s;
-      const chord_quotient<T, N> qp = make_quotient(pp_ - from, hp);
-      if (!all_finite(qp.q)) return status::bad_parameter;
+    const bool late = has_clock_ && clock_ > ka_;  // the output already ran past the anchor: rejoin first
+    chord_quotient<T, N> qp;
+    const status s = pending_chord(late, qp);
+    if (s != status::ok) return s;
+    if (late) {
       commit_tail(clock_);
       qp_ = qp;
-      if (!qp_.present) {
-        has_pending_ = false;
-        return status::ok;
-      }
     }
-    const point_type mp = knot_tangent(opt_.rule, qp_, chord_quotient<T, N>{}, scale(), opt_.start, opt_.end);
-    append(segment_type::make(ka_, qp_.h, pa_, pp_, ma_, mp));
-    ka_ += qp_.h;
-    last_h_ = qp_.h;
-    pa_ = pp_;
-    ma_ = mp;
-    anchor_data_time_ = pending_data_time_;
-    ++count_points_;
     has_pending_ = false;
+    if (!qp_.present) return status::ok;
+    finalize_pending(knot_tangent(opt_.rule, qp_, chord_quotient<T, N>{}, scale(), opt_.start, opt_.end));
     return status::ok;
   }
 
@@ -268,30 +256,38 @@ class stream {
     return opt_.rule == tangent_rule::three_point ? push_three_point(p, time) : push_catmull_rom(p, time);
   }
 
-  // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
-  status push_three_point(const point_type& p, T time) noexcept {
-    // a late point rejoins from where the output is now (the clock), C1 (docs/streaming.md)
+  // The chord from where the curve goes on to p: the anchor, or for a late point the clock, so
+  // that the output rejoins from where it is, C1 (docs/streaming.md). On success the tail already
+  // output is committed and p is counted.
+  status accept_from_anchor(const point_type& p, T time, chord_quotient<T, N>& q) noexcept {
     const bool late = has_clock_ && clock_ > ka_;
-    const T k0 = late ? clock_ : ka_;
     const point_type p0 = late ? tail_at(clock_).position : pa_;
     T h = 0;
-    const status s = interval(p0, k0, anchor_data_time_, p, time, h);
+    const status s = interval(p0, late ? clock_ : ka_, anchor_data_time_, p, time, h);
     if (s != status::ok) return s;
-    const chord_quotient<T, N> q = make_quotient(p - p0, h);
+    q = make_quotient(p - p0, h);
     if (!all_finite(q.q)) return status::bad_parameter;
     if (late) commit_tail(clock_);
     ++pushed_;
     last_data_time_ = time;
+    return status::ok;
+  }
+
+  // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
+  status push_three_point(const point_type& p, T time) noexcept {
+    chord_quotient<T, N> q;
+    const status s = accept_from_anchor(p, time, q);
+    if (s != status::ok) return s;
     if (!q.present) return status::ok;  // repeated point under the power rule: skipped
     const point_type m1 = three_point_tangent(q, scale());
     const point_type m0 = ma_known_ ? ma_ : knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
-    append(segment_type::make(ka_, h, pa_, p, m0, m1));
-    ka_ += h;
+    append(segment_type::make(ka_, q.h, pa_, p, m0, m1));
+    ka_ += q.h;
     pa_ = p;
     ma_ = m1;
     ma_known_ = true;
     anchor_data_time_ = time;
-    last_h_ = h;
+    last_h_ = q.h;
     ++count_points_;
     return status::ok;
   }
@@ -299,17 +295,9 @@ class stream {
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
   status push_catmull_rom(const point_type& p, T time) noexcept {
     if (!has_pending_) {  // the first point after the anchor
-      const bool late = has_clock_ && clock_ > ka_;
-      const T k0 = late ? clock_ : ka_;
-      const point_type p0 = late ? tail_at(clock_).position : pa_;
-      T h = 0;
-      const status s = interval(p0, k0, anchor_data_time_, p, time, h);
+      chord_quotient<T, N> q;
+      const status s = accept_from_anchor(p, time, q);
       if (s != status::ok) return s;
-      const chord_quotient<T, N> q = make_quotient(p - p0, h);
-      if (!all_finite(q.q)) return status::bad_parameter;
-      if (late) commit_tail(clock_);
-      ++pushed_;
-      last_data_time_ = time;
       if (!q.present) return status::ok;
       if (!ma_known_) ma_ = knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
       ma_known_ = true;
@@ -319,20 +307,15 @@ class stream {
     // a late point: the output is already past the anchor, so the pending segment restarts from
     // the clock (docs/streaming.md); computed first, committed only once p is accepted
     const bool late = has_clock_ && clock_ > ka_;
-    chord_quotient<T, N> qp = qp_;
-    if (late) {
-      const point_type from = tail_at(clock_).position;
-      T hp = 0;
-      const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
-      if (s != status::ok) return s;
-      qp = make_quotient(pp_ - from, hp);
-    }
+    chord_quotient<T, N> qp;
+    status s = pending_chord(late, qp);
+    if (s != status::ok) return s;
     // the chord pending -> p decides the pending point's tangent (eq. 9)
     T h = 0;
-    const status s = interval(pp_, (late ? clock_ : ka_) + qp.h, pending_data_time_, p, time, h);
+    s = interval(pp_, (late ? clock_ : ka_) + qp.h, pending_data_time_, p, time, h);
     if (s != status::ok) return s;
     const chord_quotient<T, N> q = make_quotient(p - pp_, h);
-    if (!all_finite(q.q) || !all_finite(qp.q)) return status::bad_parameter;
+    if (!all_finite(q.q)) return status::bad_parameter;
     ++pushed_;
     last_data_time_ = time;
     if (!q.present) return status::ok;  // repeated pending point under the power rule: skipped
@@ -344,7 +327,26 @@ class stream {
         return status::ok;
       }
     }
-    const point_type mp = catmull_rom_tangent(qp_, q, scale());
+    finalize_pending(catmull_rom_tangent(qp_, q, scale()));
+    set_pending(p, time, q);
+    return status::ok;
+  }
+  // The chord anchor -> pending point: as it stands, or for a late point re-measured from the
+  // clock (docs/streaming.md). Changes nothing.
+  status pending_chord(bool late, chord_quotient<T, N>& qp) const noexcept {
+    if (!late) {
+      qp = qp_;
+      return status::ok;
+    }
+    const point_type from = tail_at(clock_).position;
+    T hp = 0;
+    const status s = interval(from, clock_, anchor_data_time_, pp_, pending_data_time_, hp);
+    if (s != status::ok) return s;
+    qp = make_quotient(pp_ - from, hp);
+    return all_finite(qp.q) ? status::ok : status::bad_parameter;
+  }
+  // The segment anchor -> pending point is final, with end tangent mp; the pending point is the anchor.
+  void finalize_pending(const point_type& mp) noexcept {
     append(segment_type::make(ka_, qp_.h, pa_, pp_, ma_, mp));
     ka_ += qp_.h;
     last_h_ = qp_.h;
@@ -352,8 +354,6 @@ class stream {
     ma_ = mp;
     anchor_data_time_ = pending_data_time_;
     ++count_points_;
-    set_pending(p, time, q);
-    return status::ok;
   }
   void set_pending(const point_type& p, T time, const chord_quotient<T, N>& q) noexcept {
     pp_ = p;

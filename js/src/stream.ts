@@ -164,29 +164,17 @@ export class Stream {
   // as the batch curve's last segment. TPS has nothing pending. Later pushes continue from there.
   finish(): Status {
     if (!this.hasPending_) return Status.ok;
-    if (this.hasClock_ && this.clock_ > this.ka_) { // the output already ran past the anchor: rejoin first
-      const from = this.startPoint(true, this.p0_);
-      const s = this.interval(from, this.clock_, this.anchorDataTime_, this.pp_, this.pendingDataTime_, this.iv_);
-      if (s !== Status.ok) return s;
-      const qp = makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, this.qpl_);
-      if (!allFinite(qp.q, this.N)) return Status.badParameter;
+    const late = this.hasClock_ && this.clock_ > this.ka_; // the output already ran past the anchor: rejoin first
+    const s = this.pendingChord(late, this.qpl_);
+    if (s !== Status.ok) return s;
+    if (late) {
       this.commitTail(this.clock_);
-      copyQuotient(qp, this.qp_);
-      if (!this.qp_.present) {
-        this.hasPending_ = false;
-        return Status.ok;
-      }
+      copyQuotient(this.qpl_, this.qp_);
     }
-    const o = this.opt_;
-    const mp = knotTangent(o.rule, this.qp_, this.absent_, this.scale(), o.start, o.end, this.m1_);
-    this.append(this.ka_, this.qp_.h, this.pa_, this.pp_, this.ma_, mp);
-    this.ka_ += this.qp_.h;
-    this.lastH_ = this.qp_.h;
-    this.pa_.set(this.pp_);
-    this.ma_.set(mp);
-    this.anchorDataTime_ = this.pendingDataTime_;
-    ++this.countPoints_;
     this.hasPending_ = false;
+    if (!this.qp_.present) return Status.ok;
+    const o = this.opt_;
+    this.finalizePending(knotTangent(o.rule, this.qp_, this.absent_, this.scale(), o.start, o.end, this.m1_));
     return Status.ok;
   }
 
@@ -426,21 +414,29 @@ export class Stream {
     return out;
   }
 
-  // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
-  private pushThreePoint(p: Point, time: number): Status {
-    // a late point rejoins from where the output is now (the clock), C1 (docs/streaming.md)
+  // The chord from where the curve goes on to p: the anchor, or for a late point the clock, so
+  // that the output rejoins from where it is, C1 (docs/streaming.md). On success the tail already
+  // output is committed and p is counted. The quotient is written into this.q_.
+  private acceptFromAnchor(p: Point, time: number): Status {
     const late = this.hasClock_ && this.clock_ > this.ka_;
-    const k0 = late ? this.clock_ : this.ka_;
     const p0 = this.startPoint(late, this.p0_);
-    const s = this.interval(p0, k0, this.anchorDataTime_, p, time, this.iv_);
+    const s = this.interval(p0, late ? this.clock_ : this.ka_, this.anchorDataTime_, p, time, this.iv_);
     if (s !== Status.ok) return s;
-    const h = this.iv_.h;
-    const q = makeQuotient(sub(p, p0, this.d_), h, this.q_);
+    const q = makeQuotient(sub(p, p0, this.d_), this.iv_.h, this.q_);
     if (!allFinite(q.q, this.N)) return Status.badParameter;
     if (late) this.commitTail(this.clock_);
     ++this.pushed_;
     this.lastDataTime_ = time;
+    return Status.ok;
+  }
+
+  // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
+  private pushThreePoint(p: Point, time: number): Status {
+    const s = this.acceptFromAnchor(p, time);
+    if (s !== Status.ok) return s;
+    const q = this.q_;
     if (!q.present) return Status.ok; // repeated point under the power rule: skipped
+    const h = q.h;
     const m1 = threePointTangent(q, this.scale(), this.m1_);
     const m0 = this.maKnown_
       ? this.ma_
@@ -459,16 +455,9 @@ export class Stream {
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
   private pushCatmullRom(p: Point, time: number): Status {
     if (!this.hasPending_) { // the first point after the anchor
-      const late = this.hasClock_ && this.clock_ > this.ka_;
-      const k0 = late ? this.clock_ : this.ka_;
-      const p0 = this.startPoint(late, this.p0_);
-      const s = this.interval(p0, k0, this.anchorDataTime_, p, time, this.iv_);
+      const s = this.acceptFromAnchor(p, time);
       if (s !== Status.ok) return s;
-      const q = makeQuotient(sub(p, p0, this.d_), this.iv_.h, this.q_);
-      if (!allFinite(q.q, this.N)) return Status.badParameter;
-      if (late) this.commitTail(this.clock_);
-      ++this.pushed_;
-      this.lastDataTime_ = time;
+      const q = this.q_;
       if (!q.present) return Status.ok;
       if (!this.maKnown_)
         knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.ma_);
@@ -479,18 +468,14 @@ export class Stream {
     // a late point: the output is already past the anchor, so the pending segment restarts from
     // the clock (docs/streaming.md); computed first, committed only once p is accepted
     const late = this.hasClock_ && this.clock_ > this.ka_;
-    const qp = copyQuotient(this.qp_, this.qpl_);
-    if (late) {
-      const from = this.startPoint(true, this.p0_);
-      const s = this.interval(from, this.clock_, this.anchorDataTime_, this.pp_, this.pendingDataTime_, this.iv_);
-      if (s !== Status.ok) return s;
-      makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, qp);
-    }
+    const qp = this.qpl_;
+    let s = this.pendingChord(late, qp);
+    if (s !== Status.ok) return s;
     // the chord pending -> p decides the pending point's tangent (eq. 9)
-    const s = this.interval(this.pp_, (late ? this.clock_ : this.ka_) + qp.h, this.pendingDataTime_, p, time, this.iv_);
+    s = this.interval(this.pp_, (late ? this.clock_ : this.ka_) + qp.h, this.pendingDataTime_, p, time, this.iv_);
     if (s !== Status.ok) return s;
     const q = makeQuotient(sub(p, this.pp_, this.d_), this.iv_.h, this.q_);
-    if (!allFinite(q.q, this.N) || !allFinite(qp.q, this.N)) return Status.badParameter;
+    if (!allFinite(q.q, this.N)) return Status.badParameter;
     ++this.pushed_;
     this.lastDataTime_ = time;
     if (!q.present) return Status.ok; // repeated pending point under the power rule: skipped
@@ -502,7 +487,25 @@ export class Stream {
         return Status.ok;
       }
     }
-    const mp = catmullRomTangent(this.qp_, q, this.scale(), this.m1_);
+    this.finalizePending(catmullRomTangent(this.qp_, q, this.scale(), this.m1_));
+    this.setPending(p, time, q);
+    return Status.ok;
+  }
+  // The chord anchor -> pending point, into `out`: as it stands, or for a late point re-measured
+  // from the clock (docs/streaming.md). Changes no state.
+  private pendingChord(late: boolean, out: ChordQuotient): Status {
+    if (!late) {
+      copyQuotient(this.qp_, out);
+      return Status.ok;
+    }
+    const from = this.startPoint(true, this.p0_);
+    const s = this.interval(from, this.clock_, this.anchorDataTime_, this.pp_, this.pendingDataTime_, this.iv_);
+    if (s !== Status.ok) return s;
+    makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, out);
+    return allFinite(out.q, this.N) ? Status.ok : Status.badParameter;
+  }
+  // The segment anchor -> pending point is final, with end tangent mp; the pending point is the anchor.
+  private finalizePending(mp: Point): void {
     this.append(this.ka_, this.qp_.h, this.pa_, this.pp_, this.ma_, mp);
     this.ka_ += this.qp_.h;
     this.lastH_ = this.qp_.h;
@@ -510,8 +513,6 @@ export class Stream {
     this.ma_.set(mp);
     this.anchorDataTime_ = this.pendingDataTime_;
     ++this.countPoints_;
-    this.setPending(p, time, q);
-    return Status.ok;
   }
   private setPending(p: Point, time: number, q: ChordQuotient): void {
     this.pp_.set(p);
