@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -324,6 +326,59 @@ void streaming_all(const settings& s) {
   std::printf("  targets: sample p99 < 20 ns, push < 100 ns (see the JSON for each row)\n");
 }
 
+// ---- 5. one batch sampling run on given points, for bench/peers.py ---------------------------------
+// --sample-only METHOD PER DIM FILE [REPEATS]: the control points are FILE's float64 values (row-major,
+// DIM per point); prints one JSON object with the best time of curve::sample into a reused buffer.
+template <int N>
+int sample_only(const std::string& m, std::size_t per, const std::string& file, int repeats) {
+  std::ifstream f(file, std::ios::binary);
+  f.seekg(0, std::ios::end);
+  const std::size_t bytes = static_cast<std::size_t>(f.tellg());
+  f.seekg(0);
+  std::vector<point<double, N>> pts(bytes / (sizeof(double) * N));
+  f.read(reinterpret_cast<char*>(pts.data()), static_cast<std::streamsize>(pts.size() * sizeof(point<double, N>)));
+  if (!f || pts.size() < 2) {
+    std::fprintf(stderr, "threepoint_bench: cannot read %d-D points from %s\n", N, file.c_str());
+    return 2;
+  }
+  spline<double, N> g;
+  g.points = pts;
+  if (m == "uniform-cr") {
+    g.rule = tangent_rule::catmull_rom;
+    g.param = parameterization<double>::uniform(0.5);
+  } else if (m == "centripetal-cr") {
+    g.rule = tangent_rule::catmull_rom;
+    g.param = parameterization<double>::power(0.5);
+  } else if (m == "uniform-tps") {
+    g.rule = tangent_rule::three_point;
+    g.param = parameterization<double>::uniform(0.5);
+  } else if (m == "recursive-tps") {
+    g.rule = tangent_rule::three_point;
+    g.param = parameterization<double>::power(0.5);
+  } else {
+    std::fprintf(stderr, "threepoint_bench: unknown method %s\n", m.c_str());
+    return 2;
+  }
+  curve<double, N> c;
+  const double build_s = best_of(repeats, [&] { c = g.build(); });
+  const std::size_t count = c.sample_count(per), values = count * N;
+  std::vector<double> out(values);
+  const double t = best_of(repeats, [&] { c.sample(per, out.data(), values); });
+  // the same into a new, uninitialised buffer each time (what an API that returns a new array pays)
+  const double fresh = best_of(repeats, [&] {
+    std::unique_ptr<double[]> b(new double[values]);
+    c.sample(per, b.get(), values);
+    g_sink = g_sink + b[values - 1];
+  });
+  double check = 0;  // a checksum, so that the caller can see the same curve was sampled
+  for (std::size_t i = 0; i < values; ++i) check += out[i];
+  std::printf("{\"kind\":\"sample_only\",\"method\":\"%s\",\"points\":%zu,\"per_segment\":%zu,\"dim\":%d,"
+              "\"samples\":%zu,\"build_ms\":%.6g,\"sample_ms\":%.6g,\"ns_per_point\":%.6g,\"fresh_buffer_ms\":%.6g,"
+              "\"checksum\":%.17g}\n",
+              m.c_str(), pts.size(), per, N, count, build_s * 1e3, t * 1e3, t / double(count) * 1e9, fresh * 1e3, check);
+  return 0;
+}
+
 std::string cpu_model() {
   std::ifstream f("/proc/cpuinfo");
   std::string line;
@@ -334,7 +389,18 @@ std::string cpu_model() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // show each table as it is done, also through a pipe
   settings s;
+  if (argc >= 6 && std::string(argv[1]) == "--sample-only") {
+    const std::string m = argv[2], file = argv[5];
+    const std::size_t per = std::strtoul(argv[3], nullptr, 10);
+    const int dim = std::atoi(argv[4]), repeats = argc > 6 ? std::atoi(argv[6]) : 5;
+    if (per == 0 || repeats < 1) return 2;
+    if (dim == 2) return sample_only<2>(m, per, file, repeats);
+    if (dim == 3) return sample_only<3>(m, per, file, repeats);
+    std::fprintf(stderr, "threepoint_bench: --sample-only supports DIM 2 or 3\n");
+    return 2;
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") {
@@ -344,7 +410,8 @@ int main(int argc, char** argv) {
     } else if (a == "--json" && i + 1 < argc) {
       s.json = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE]\n");
+      std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE]\n"
+                           "       threepoint_bench --sample-only METHOD PER DIM POINTS.f64 [REPEATS]\n");
       return 2;
     }
   }
@@ -352,7 +419,9 @@ int main(int argc, char** argv) {
   std::printf("threepoint %s benchmarks%s\n  cpu: %s\n  compiler: %s, flags %s\n", version_string,
               s.quick ? " (quick)" : "", cpu.c_str(), THREEPOINT_BENCH_COMPILER, THREEPOINT_BENCH_FLAGS);
   record("{\"kind\":\"machine\",\"cpu\":\"" + cpu + "\",\"compiler\":\"" THREEPOINT_BENCH_COMPILER "\",\"flags\":\"" THREEPOINT_BENCH_FLAGS
-         "\",\"quick\":" + (s.quick ? "true" : "false") + "}");
+         "\",\"quick\":" + (s.quick ? "true" : "false") + ",\"points\":" + std::to_string(s.points) +
+         ",\"per_segment\":" + std::to_string(s.per_segment) + ",\"repeats\":" + std::to_string(s.repeats) +
+         ",\"stream_pushes\":" + std::to_string(s.quick ? 20000 : 200000) + "}");
   table1<double, 2>(s);
   table1<double, 3>(s);
   table1<float, 2>(s);

@@ -59,7 +59,7 @@ struct spline {
           fail(status::bad_parameter, "the knot interval |P[" + std::to_string(j + 1) + "] - P[" + std::to_string(j) +
                                           "]|^beta overflows or underflows; scale the points");
       } else {
-        h[j] = param.values[j + 1] - param.values[j];  // validated: > 0 and finite
+        time_interval(param.values[j], param.values[j + 1], h[j]);  // ERRATA D; validated: > 0 and finite
       }
       // eq. (8) as corrected by ERRATA A1: cumulative knots; times are the knots themselves
       knots[j + 1] = param.rule == knot_rule::times ? param.values[j + 1] : knots[j] + h[j];
