@@ -1,7 +1,10 @@
 // One-shot evaluation: one point of segment r straight from its control points, with no
 // per-segment state. This is the setting of the paper's Table 1, and a game's, which evaluates each
-// entity once per frame. Interior segments only (the end conditions need the curve); a coincident
-// neighbour under the power rule gives a zero tangent (the limit for beta < 1, ERRATA E).
+// entity once per frame. Interior segments only (the end conditions need the curve). With only
+// these points there is nothing to look through, so a coincident neighbour under the power rule is
+// handled locally, unlike the curve (docs/math.md): for TPS, P_{r-1} = P_r gives a zero start tangent
+// (the limit for beta < 1, ERRATA E); for CR, a coincident neighbour is replaced by the segment's own
+// chord (the `extend` rule at that side).
 #pragma once
 
 #include <cmath>
@@ -81,7 +84,7 @@ point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p
   const point<T, N> d0 = p0 - pm, d = p1 - p0, d2 = p2 - p1;
   const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta), s2 = detail::knot_length(d2, beta);
   if (!(s1 > 0)) return p0;  // a skipped segment
-  if (!(s0 > 0) || !(s2 > 0)) {  // a coincident neighbour: look through it as the curve does
+  if (!(s0 > 0) || !(s2 > 0)) {  // a coincident neighbour: that side as under `extend`
     const chord_quotient<T, N> q0 = make_quotient(d0, s0), q1 = make_quotient(d, s1), q2 = make_quotient(d2, s2);
     const chord_quotient<T, N> a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
     return detail::hermite_point(p0, d, s1 * catmull_rom_tangent(a, q1, T(1)), s1 * catmull_rom_tangent(q1, b, T(1)), w);
@@ -89,7 +92,8 @@ point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
-  const T a0 = s1 * s1 / s0 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = s1 * s1 / s2 * i12;
+  // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
+  const T a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
   point<T, N> a{}, b{};
   for (int i = 0; i < N; ++i) {
     a.v[i] = a0 * d0.v[i] + a1 * d.v[i];

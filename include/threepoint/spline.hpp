@@ -18,9 +18,11 @@ namespace threepoint {
 template <class T>
 struct parameterization {
   knot_rule rule = knot_rule::uniform;
-  std::vector<T> values{T(1)};
+  std::vector<T> values;     // empty: classic() (uniform knots only)
   bool per_segment = false;  // values holds one alpha or beta per segment (n - 1), not one for all
 
+  // Uniform knots with the tangent rule's classic alpha: 1 for TPS (eq. 2), 0.5 for CR (eq. 3).
+  static parameterization classic() { return {knot_rule::uniform, {}, false}; }
   static parameterization uniform(T alpha) { return {knot_rule::uniform, {alpha}, false}; }
   static parameterization uniform(std::vector<T> alphas) { return {knot_rule::uniform, std::move(alphas), true}; }
   static parameterization power(T beta) { return {knot_rule::power, {beta}, false}; }
@@ -38,7 +40,7 @@ struct spline {
 
   std::vector<point_type> points;
   tangent_rule rule = tangent_rule::three_point;
-  parameterization<T> param = parameterization<T>::uniform(T(1));
+  parameterization<T> param = parameterization<T>::classic();
   end_condition<T, N> start = end_condition<T, N>::extend();
   end_condition<T, N> end = end_condition<T, N>::extend();  // used by Catmull-Rom only
 
@@ -101,7 +103,10 @@ struct spline {
     throw invalid_input(s, "threepoint: " + what);
   }
 
-  T value(std::size_t j) const { return param.per_segment ? param.values[j] : param.values[0]; }
+  T value(std::size_t j) const {
+    if (param.values.empty()) return rule == tangent_rule::three_point ? T(1) : T(0.5);  // classic()
+    return param.per_segment ? param.values[j] : param.values[0];
+  }
   T scale(std::size_t j) const {
     return param.rule == knot_rule::uniform ? uniform_scale(rule, value(j)) : T(1);
   }
@@ -134,6 +139,8 @@ struct spline {
     if (param.rule == knot_rule::times) {
       if (nv != n)
         fail(status::size_mismatch, "times: need one time per point (" + std::to_string(n) + "), got " + std::to_string(nv));
+    } else if (param.rule == knot_rule::uniform && nv == 0 && !param.per_segment) {
+      // classic(): the rule's own alpha
     } else if (param.per_segment ? nv != n - 1 : nv != 1) {
       fail(status::size_mismatch, std::string(name) + (param.per_segment ? ": need one value per segment (" + std::to_string(n - 1) + ")"
                                                                          : std::string(": need one value")) +

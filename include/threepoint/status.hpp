@@ -16,6 +16,7 @@ enum class status : int {
   not_increasing,   // timestamps that do not increase strictly
   out_of_domain,    // a parameter outside [k_0, k_{n-1}] or outside the current segment
   not_ready,        // a stream that has no segment to sample yet
+  history_full,     // a stream would have to drop a segment its clock has not passed yet
 };
 
 inline constexpr const char* to_string(status s) noexcept {
@@ -28,6 +29,7 @@ inline constexpr const char* to_string(status s) noexcept {
     case status::not_increasing: return "not_increasing";
     case status::out_of_domain: return "out_of_domain";
     case status::not_ready: return "not_ready";
+    case status::history_full: return "history_full";
   }
   return "unknown";
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "knot_rules.hpp"
@@ -19,7 +20,7 @@ template <class T, int N>
 struct stream_options {
   tangent_rule rule = tangent_rule::three_point;
   knot_rule knots = knot_rule::uniform;  // uniform (alpha), power (beta) or times (push with a time)
-  T alpha = T(1);                        // uniform knots: eq. (2) / (3)
+  std::optional<T> alpha;                // uniform knots, eq. (2) / (3); unset: 1 for TPS, 0.5 for CR
   T beta = T(0.5);                       // power knots: s = |D|^beta, eq. (7)
   T time_scale = T(1);                   // parameter-driven clock: a segment lasts f (uniform) or f s_r (power)
   end_condition<T, N> start = end_condition<T, N>::extend();
@@ -27,7 +28,7 @@ struct stream_options {
   T horizon = T(0);      // how far the output may run past the newest ready point, then it holds; <= 0: the newest segment's length
   T retarget_beta0 = T(0);  // 0: retarget is C1 (eq. 12 with beta_0 = 0); otherwise G1 with m = P' / |P'|^beta_0
   T catch_up = T(0.5);      // times: a late segment lasts at least this fraction of its data interval
-  std::size_t history = 16; // segments kept for sampling behind the clock
+  std::size_t history = 16; // segments kept; a push that would drop one the clock has not passed is refused
 };
 
 template <class T, int N>
@@ -40,7 +41,7 @@ class stream {
   // Validates the options (throws invalid_input) and allocates the fixed state.
   explicit stream(const options& o = options()) : opt_(o) {
     auto bad = [](const char* what) { throw invalid_input(status::bad_parameter, std::string("threepoint stream: ") + what); };
-    if (!std::isfinite(o.alpha)) throw invalid_input(status::not_finite, "threepoint stream: alpha is not finite");
+    if (o.alpha && !std::isfinite(*o.alpha)) throw invalid_input(status::not_finite, "threepoint stream: alpha is not finite");
     if (!std::isfinite(o.beta) || o.beta < 0) bad("beta must be finite and >= 0");
     if (!std::isfinite(o.time_scale) || !(o.time_scale > 0)) bad("time_scale must be finite and > 0");
     if (!std::isfinite(o.horizon)) bad("horizon must be finite");
@@ -51,6 +52,8 @@ class stream {
       throw invalid_input(status::not_finite, "threepoint stream: start tangent is not finite");
     if (o.end.kind == end_kind::tangent && !all_finite(o.end.tangent))
       throw invalid_input(status::not_finite, "threepoint stream: end tangent is not finite");
+    if (o.start.kind == end_kind::tangent && !tail_ok(o.start.tangent, horizon()))
+      bad("start tangent too large for the horizon (its extrapolation overflows)");
     ring_.resize(o.history);
   }
 
@@ -77,13 +80,18 @@ class stream {
     chord_quotient<T, N> qp;
     const status s = pending_chord(late, qp);
     if (s != status::ok) return s;
-    if (late) {
-      commit_tail(clock_);
-      qp_ = qp;
+    segment_type seg;
+    point_type mp{};
+    if (qp.present) {
+      mp = knot_tangent(opt_.rule, qp, chord_quotient<T, N>{}, scale(), opt_.start, opt_.end);
+      const status c = candidate(late, qp.h, pp_, mp, seg);
+      if (c != status::ok) return c;
     }
+    if (!room_for((late ? tail_pieces(clock_) : 0) + (qp.present ? 1 : 0), count_)) return status::history_full;
+    if (late) commit_tail(clock_);
+    qp_ = qp;
     has_pending_ = false;
-    if (!qp_.present) return status::ok;
-    finalize_pending(knot_tangent(opt_.rule, qp_, chord_quotient<T, N>{}, scale(), opt_.start, opt_.end));
+    if (qp.present) finalize_pending(seg, mp);
     return status::ok;
   }
 
@@ -152,10 +160,14 @@ class stream {
   T domain_begin() const noexcept { return count_ > 0 ? ring_at(0).t0 : ka_; }
   bool ready() const noexcept { return count_points_ > 0; }
 
+  // Back to the state after construction, keeping the ring's allocation.
   void reset() noexcept {
     head_ = count_ = 0;
+    ka_ = anchor_data_time_ = last_data_time_ = last_h_ = pending_data_time_ = clock_ = T(0);
+    pa_ = ma_ = pp_ = point_type::zero();
+    qp_ = chord_quotient<T, N>{};
+    ma_known_ = has_pending_ = has_clock_ = false;
     count_points_ = pushed_ = 0;
-    has_pending_ = has_clock_ = false;
   }
 
  private:
@@ -169,6 +181,33 @@ class stream {
     }
     ring_at(count_++) = s;
   }
+  // Whether k more segments fit when `count` are kept: every segment they would push out of the
+  // ring must be behind the clock, so that nothing the output has not reached is lost.
+  bool room_for(std::size_t k, std::size_t count) const noexcept {
+    const std::size_t cap = ring_.size();
+    if (count + k <= cap) return true;
+    if (count == 0) return true;  // only new tail pieces (behind the clock) would go
+    if (!has_clock_) return false;
+    const std::size_t drop = count + k - cap;
+    return ring_at((drop < count ? drop : count) - 1).t1() <= clock_;
+  }
+  // A segment the stream may keep: coefficients, velocity and acceleration all finite.
+  static bool well_formed(const segment_type& s) noexcept {
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < N; ++i) {
+        const T c = T(6) * s.c[k].v[i];
+        if (!std::isfinite(c) || !std::isfinite((c * s.inv_h) * s.inv_h)) return false;
+      }
+    return true;
+  }
+  // The tail from an anchor with tangent m over horizon H stays finite (position, acceleration).
+  static bool tail_ok(const point_type& m, T H) noexcept {
+    for (int i = 0; i < N; ++i)
+      if (!std::isfinite(m.v[i] * H) || !std::isfinite(m.v[i] / H)) return false;
+    return true;
+  }
+  T horizon_after(T h) const noexcept { return opt_.horizon > 0 ? opt_.horizon : h; }
+
   // Newest retained segment containing t (right-continuous, skipped segments passed over).
   std::size_t find(T t) const noexcept {
     std::size_t i = count_;
@@ -183,12 +222,13 @@ class stream {
   // p = P_a + m (tau - tau^2 / 2H) for tau < H, velocity m (1 - tau/H): C1 into a stop at P_a + m H / 2.
   T horizon() const noexcept {
     if (opt_.horizon > 0) return opt_.horizon;
-    return last_h_ > 0 ? last_h_ : opt_.time_scale;
+    if (last_h_ > 0) return last_h_;
+    return has_pending_ ? qp_.h : opt_.time_scale;  // CR before its first final segment: the pending chord
   }
-  kinematics<T, N> tail_at(T t) const noexcept {
+  kinematics<T, N> tail_at(T t) const noexcept { return tail_after(t - ka_); }
+  kinematics<T, N> tail_after(T tau) const noexcept {
     const T H = horizon();
     const point_type m = ma_known_ ? ma_ : point_type::zero();
-    T tau = t - ka_;
     if (tau < 0) tau = 0;
     kinematics<T, N> k;
     if (tau < H) {
@@ -204,17 +244,24 @@ class stream {
   }
   // Record the tail from ready_until() to t as segments, and make t the new anchor (used when a
   // late point rejoins and by retarget inside the tail). A Hermite piece reproduces the quadratic.
+  // The pieces get their lengths from tau, not from differences of knots, so that the chain stays
+  // continuous even where k_a + H rounds to k_a (knots far larger than the horizon).
   void commit_tail(T t) noexcept {
-    const T H = horizon();
-    const T t_end = t < ka_ + H ? t : ka_ + H;
-    const kinematics<T, N> a = tail_at(ka_), b = tail_at(t_end);
-    if (t_end > ka_) append(segment_type::make(ka_, t_end - ka_, a.position, b.position, a.velocity, b.velocity));
-    const kinematics<T, N> c = tail_at(t);
-    if (t > t_end) append(segment_type::make(t_end, t - t_end, b.position, c.position, b.velocity, c.velocity));
+    const T H = horizon(), tau = t - ka_;
+    const T tau_end = tau < H ? tau : H;
+    const kinematics<T, N> a = tail_after(0), b = tail_after(tau_end), c = tail_after(tau);
+    if (tau_end > 0) append(segment_type::make(ka_, tau_end, a.position, b.position, a.velocity, b.velocity));
+    if (tau > tau_end) append(segment_type::make(ka_ + tau_end, tau - tau_end, b.position, c.position, b.velocity, c.velocity));
     ka_ = t;
     pa_ = c.position;
     ma_ = c.velocity;
     ma_known_ = true;
+  }
+
+  std::size_t tail_pieces(T t) const noexcept {
+    const T H = horizon(), tau = t - ka_;
+    const T tau_end = tau < H ? tau : H;
+    return std::size_t(tau_end > 0) + std::size_t(tau > tau_end);
   }
 
   // ---- knots --------------------------------------------------------------------------------
@@ -237,7 +284,9 @@ class stream {
     return std::isfinite(h) && h > 0 ? status::ok : status::bad_parameter;
   }
   T scale() const noexcept {
-    return opt_.knots == knot_rule::uniform ? uniform_scale(opt_.rule, opt_.alpha) : T(1);
+    if (opt_.knots != knot_rule::uniform) return T(1);
+    const T alpha = opt_.alpha ? *opt_.alpha : (opt_.rule == tangent_rule::three_point ? T(1) : T(0.5));
+    return uniform_scale(opt_.rule, alpha);
   }
 
   // ---- push ---------------------------------------------------------------------------------
@@ -256,33 +305,59 @@ class stream {
     return opt_.rule == tangent_rule::three_point ? push_three_point(p, time) : push_catmull_rom(p, time);
   }
 
-  // The chord from where the curve goes on to p: the anchor, or for a late point the clock, so
-  // that the output rejoins from where it is, C1 (docs/streaming.md). On success the tail already
-  // output is committed and p is counted.
-  status accept_from_anchor(const point_type& p, T time, chord_quotient<T, N>& q) noexcept {
-    const bool late = has_clock_ && clock_ > ka_;
-    const point_type p0 = late ? tail_at(clock_).position : pa_;
+  // Where the curve goes on from: the anchor, or for a late point the tail at the clock, so that
+  // the output rejoins from where it is, C1 (docs/streaming.md).
+  kinematics<T, N> resume_state(bool late) const noexcept {
+    if (late) return tail_at(clock_);
+    return {pa_, ma_, point_type::zero()};
+  }
+  // The chord from there to p (nothing changes).
+  status chord_to(bool late, const point_type& p, T time, chord_quotient<T, N>& q) const noexcept {
+    const point_type from = resume_state(late).position;
     T h = 0;
-    const status s = interval(p0, late ? clock_ : ka_, anchor_data_time_, p, time, h);
+    const status s = interval(from, late ? clock_ : ka_, anchor_data_time_, p, time, h);
     if (s != status::ok) return s;
-    q = make_quotient(p - p0, h);
-    if (!all_finite(q.q)) return status::bad_parameter;
+    q = make_quotient(p - from, h);
+    return all_finite(q.q) ? status::ok : status::bad_parameter;
+  }
+  // The segment the stream would append from where it goes on to `to` (length h, end tangent m1),
+  // checked to stay finite, also in the tail that would follow it.
+  status candidate(bool late, T h, const point_type& to, const point_type& m1, segment_type& seg) const noexcept {
+    const kinematics<T, N> from = resume_state(late);
+    seg = segment_type::make(late ? clock_ : ka_, h, from.position, to, from.velocity, m1);
+    return well_formed(seg) && tail_ok(m1, horizon_after(h)) ? status::ok : status::bad_parameter;
+  }
+  // The point is accepted: the tail already output is recorded, p is counted.
+  void accept(bool late, T time) noexcept {
     if (late) commit_tail(clock_);
     ++pushed_;
     last_data_time_ = time;
-    return status::ok;
   }
 
   // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
   status push_three_point(const point_type& p, T time) noexcept {
+    const bool late = has_clock_ && clock_ > ka_;
     chord_quotient<T, N> q;
-    const status s = accept_from_anchor(p, time, q);
+    status s = chord_to(late, p, time, q);
     if (s != status::ok) return s;
+    segment_type seg;
+    point_type m1{};
+    if (q.present) {
+      m1 = three_point_tangent(q, scale());
+      if (!late && !ma_known_) {  // the first segment: its start tangent from the start condition
+        const point_type m0 = knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
+        seg = segment_type::make(ka_, q.h, pa_, p, m0, m1);
+        s = well_formed(seg) && tail_ok(m1, horizon_after(q.h)) ? status::ok : status::bad_parameter;
+      } else {
+        s = candidate(late, q.h, p, m1, seg);
+      }
+      if (s != status::ok) return s;
+    }
+    if (!room_for((late ? tail_pieces(clock_) : 0) + (q.present ? 1 : 0), count_)) return status::history_full;
+    accept(late, time);
     if (!q.present) return status::ok;  // repeated point under the power rule: skipped
-    const point_type m1 = three_point_tangent(q, scale());
-    const point_type m0 = ma_known_ ? ma_ : knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
-    append(segment_type::make(ka_, q.h, pa_, p, m0, m1));
-    ka_ += q.h;
+    append(seg);
+    ka_ = seg.t0 + q.h;
     pa_ = p;
     ma_ = m1;
     ma_known_ = true;
@@ -294,40 +369,50 @@ class stream {
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
   status push_catmull_rom(const point_type& p, T time) noexcept {
+    const bool late = has_clock_ && clock_ > ka_;
+    const std::size_t pieces = late ? tail_pieces(clock_) : 0;
     if (!has_pending_) {  // the first point after the anchor
       chord_quotient<T, N> q;
-      const status s = accept_from_anchor(p, time, q);
+      const status s = chord_to(late, p, time, q);
       if (s != status::ok) return s;
+      const point_type m0 = q.present && !late && !ma_known_
+                                ? knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start)
+                                : resume_state(late).velocity;
+      if (!tail_ok(m0, horizon())) return status::bad_parameter;
+      if (!room_for(pieces, count_)) return status::history_full;
+      accept(late, time);
       if (!q.present) return status::ok;
-      if (!ma_known_) ma_ = knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
+      ma_ = m0;
       ma_known_ = true;
       set_pending(p, time, q);
       return status::ok;
     }
-    // a late point: the output is already past the anchor, so the pending segment restarts from
-    // the clock (docs/streaming.md); computed first, committed only once p is accepted
-    const bool late = has_clock_ && clock_ > ka_;
+    // the chord anchor -> pending (from the clock for a late point), then pending -> p, which
+    // decides the pending point's tangent (eq. 9); all computed first, committed once accepted
     chord_quotient<T, N> qp;
     status s = pending_chord(late, qp);
     if (s != status::ok) return s;
-    // the chord pending -> p decides the pending point's tangent (eq. 9)
     T h = 0;
     s = interval(pp_, (late ? clock_ : ka_) + qp.h, pending_data_time_, p, time, h);
     if (s != status::ok) return s;
     const chord_quotient<T, N> q = make_quotient(p - pp_, h);
     if (!all_finite(q.q)) return status::bad_parameter;
-    ++pushed_;
-    last_data_time_ = time;
-    if (!q.present) return status::ok;  // repeated pending point under the power rule: skipped
-    if (late) {
-      commit_tail(clock_);
-      qp_ = qp;
-      if (!qp_.present) {  // the clock stands on the pending point itself
-        set_pending(p, time, q);
-        return status::ok;
-      }
+    if (!q.present) {  // repeated pending point under the power rule: skipped
+      ++pushed_;
+      last_data_time_ = time;
+      return status::ok;
     }
-    finalize_pending(catmull_rom_tangent(qp_, q, scale()));
+    segment_type seg;
+    point_type mp{};
+    if (qp.present) {
+      mp = catmull_rom_tangent(qp, q, scale());
+      s = candidate(late, qp.h, pp_, mp, seg);
+      if (s != status::ok) return s;
+    }
+    if (!room_for(pieces + (qp.present ? 1 : 0), count_)) return status::history_full;
+    accept(late, time);
+    qp_ = qp;
+    if (qp.present) finalize_pending(seg, mp);  // else the clock stands on the pending point itself
     set_pending(p, time, q);
     return status::ok;
   }
@@ -345,13 +430,14 @@ class stream {
     qp = make_quotient(pp_ - from, hp);
     return all_finite(qp.q) ? status::ok : status::bad_parameter;
   }
-  // The segment anchor -> pending point is final, with end tangent mp; the pending point is the anchor.
-  void finalize_pending(const point_type& mp) noexcept {
-    append(segment_type::make(ka_, qp_.h, pa_, pp_, ma_, mp));
-    ka_ += qp_.h;
+  // The segment anchor -> pending point (seg, end tangent mp) is final; the pending point is the anchor.
+  void finalize_pending(const segment_type& seg, const point_type& mp) noexcept {
+    append(seg);
+    ka_ = seg.t0 + qp_.h;
     last_h_ = qp_.h;
     pa_ = pp_;
     ma_ = mp;
+    ma_known_ = true;
     anchor_data_time_ = pending_data_time_;
     ++count_points_;
   }
@@ -383,19 +469,39 @@ class stream {
     if (s != status::ok) return s;
     const chord_quotient<T, N> q = make_quotient(p - k.position, h);
     if (!all_finite(q.q) || !all_finite(m)) return status::bad_parameter;
-    // accepted: truncate the history at `at`
-    if (at > ka_ || count_ == 0) {
-      if (at > ka_) commit_tail(at);
-    } else {
-      std::size_t i = find(at);
-      segment_type& cur = ring_at(i);
+    // the plan: keep the history up to `at` (the current segment cut there), then the new segment
+    const bool in_tail = at > ka_ || count_ == 0;
+    std::size_t keep = count_;
+    segment_type cut;
+    bool has_cut = false;
+    if (!in_tail) {
+      const std::size_t i = find(at);
+      const segment_type& cur = ring_at(i);
+      keep = i;  // `at` is the start of that segment: drop it
       if (cur.t0 < at && !cur.skipped()) {
         const kinematics<T, N> a = cur.kinematics_at(0);
-        cur = segment_type::make(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
-        count_ = cur.skipped() ? i : i + 1;  // a piece too short to carry a tangent is dropped
-      } else {
-        count_ = i;  // `at` is the start of that segment: drop it
+        cut = segment_type::make(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
+        has_cut = !cut.skipped();  // a piece too short to carry a tangent is dropped
+        if (has_cut && !well_formed(cut)) return status::bad_parameter;
+        keep = has_cut ? i + 1 : i;
       }
+    }
+    const bool tps = opt_.rule == tangent_rule::three_point;
+    segment_type seg;
+    const point_type m1 = three_point_tangent(q, scale());
+    if (tps && q.present) {
+      seg = segment_type::make(at, h, k.position, p, m, m1);
+      if (!well_formed(seg) || !tail_ok(m1, horizon_after(h))) return status::bad_parameter;
+    } else if (!tail_ok(m, horizon())) {
+      return status::bad_parameter;
+    }
+    const std::size_t pieces = at > ka_ ? tail_pieces(at) : 0;
+    if (!room_for(pieces + (tps && q.present ? 1 : 0), keep)) return status::history_full;
+    // accepted
+    if (at > ka_) commit_tail(at);
+    if (!in_tail) {
+      count_ = keep;
+      if (has_cut) ring_at(keep - 1) = cut;
     }
     ka_ = at;
     pa_ = k.position;
@@ -406,11 +512,11 @@ class stream {
     ++pushed_;
     last_data_time_ = timed() ? time : last_data_time_;
     if (!q.present) return status::ok;
-    if (opt_.rule == tangent_rule::three_point) {
-      append(segment_type::make(ka_, h, pa_, p, ma_, three_point_tangent(q, scale())));
+    if (tps) {
+      append(seg);
       ka_ += h;
       pa_ = p;
-      ma_ = three_point_tangent(q, scale());
+      ma_ = m1;
       anchor_data_time_ = time;
       last_h_ = h;
     } else {

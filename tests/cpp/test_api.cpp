@@ -296,3 +296,49 @@ TEST(Api, AccelerationOfTinySegmentsIsFinite) {
   EXPECT_THROW(g.build(), invalid_input);
 }
 }  // namespace
+
+namespace {
+// One-shot forms keep their accuracy at extreme scales (the curve is scale-covariant).
+TEST(Api, OneShotAtExtremeScales) {
+  const std::vector<pt<double, 2>> unit{{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}};
+  for (double lambda : {1e-160, 1e-300, 1.0, 1e155}) {
+    for (double beta : {0.5, 1.0}) {
+      std::vector<pt<double, 2>> p;
+      for (const auto& x : unit) p.push_back(lambda * x);
+      spline<double, 2> g;
+      g.points = p;
+      g.param = parameterization<double>::power(beta);
+      g.rule = tangent_rule::catmull_rom;
+      const auto cr = g.build();
+      g.rule = tangent_rule::three_point;
+      const auto tps = g.build();
+      for (double w : {0.25, 0.5, 0.75}) {
+        const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
+        const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
+        EXPECT_LE(max_abs((1 / lambda) * (a - cr.segments()[1].position_at(w))), 1e-13) << lambda << " " << beta;
+        EXPECT_LE(max_abs((1 / lambda) * (b - tps.segments()[1].position_at(w))), 1e-13) << lambda << " " << beta;
+      }
+    }
+  }
+}
+
+// The default parameterisation is each rule's classic one: TPS alpha = 1, CR alpha = 0.5 (eq. 3).
+TEST(Api, ClassicDefaults) {
+  spline<double, 2> g;
+  g.points = square;
+  g.rule = tangent_rule::catmull_rom;
+  const auto c = g.build();
+  g.param = param::uniform(0.5);
+  const auto d = g.build();
+  for (double t = 0; t <= 4; t += 0.25) EXPECT_EQ(c.evaluate(t), d.evaluate(t));
+  stream<double, 2> s([] {
+    stream_options<double, 2> o;
+    o.rule = tangent_rule::catmull_rom;
+    return o;
+  }());
+  for (const auto& p : square) s.push(p);
+  kinematics<double, 2> k;
+  ASSERT_EQ(s.peek(1.5, k), status::ok);
+  EXPECT_LE(tpt::dist_inf(k.position, d.evaluate(1.5)), 1e-15);
+}
+}  // namespace

@@ -257,6 +257,13 @@ snapshot snap(const stream<double, 3>& s) {
   for (std::size_t i = 0; i < s.segments(); ++i)
     for (const auto& c : s.segment(i).c)
       for (int j = 0; j < 3; ++j) n.coeffs.push_back(c[j]);
+  // the tail past the ready end shows the anchor's tangent and the horizon
+  for (double dt : {0.0, 0.1, 1.0, 10.0}) {
+    kinematics<double, 3> k{};
+    if (s.peek(s.ready_until() + dt, k) == status::ok)
+      for (const auto& v : {k.position, k.velocity, k.acceleration})
+        for (int j = 0; j < 3; ++j) n.coeffs.push_back(v[j]);
+  }
   return n;
 }
 
@@ -266,12 +273,16 @@ TEST(Stream, FuzzNoAllocationNoNaN) {
   std::mt19937_64 rng(tpt::g_seed + 12);
   std::uniform_real_distribution<double> u(0, 1);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const method& m : methods) {
-    SCOPED_TRACE(m.name);
-    stream<double, 3> s(options_of(m));
+  for (const method& m : methods)
+  for (const double scale_in : {1.0, 1e-150, 1e150}) {
+    SCOPED_TRACE(std::string(m.name) + " scale " + std::to_string(scale_in));
+    auto o = options_of(m);
+    // the parameter-driven clock on the data's scale (docs/streaming.md): knots |D|^beta f ~ 1
+    if (m.knots == knot_rule::power) o.time_scale = std::pow(scale_in, -m.value);
+    stream<double, 3> s(o);
     std::vector<snapshot> before_buf;
     before_buf.reserve(4);
-    double data_t = 0, maxin = 1;
+    double data_t = 0, maxin = scale_in;
     long rejected = 0, accepted = 0, bad_output = 0, changed_on_reject = 0;
     snapshot before = snap(s);
     before.coeffs.reserve(20000);
@@ -282,7 +293,8 @@ TEST(Stream, FuzzNoAllocationNoNaN) {
     long news_in_calls = 0;
     for (int i = 0; i < steps; ++i) {
       const double r = u(rng);
-      P3 p = tpt::random_point<double, 3>(rng);
+      P3 p = scale_in * tpt::random_point<double, 3>(rng);
+      if (u(rng) < 0.03) p[static_cast<int>(rng() % 3)] = 7e307;  // near overflow
       maxin = std::max(maxin, max_abs(p));
       if (u(rng) < 0.1) p[static_cast<int>(rng() % 3)] = nan;
       double t = data_t + (u(rng) < 0.15 ? -0.5 : 0.1 + u(rng));
@@ -304,8 +316,11 @@ TEST(Stream, FuzzNoAllocationNoNaN) {
         if (st == status::ok) {
           const double scale = 50 * maxin;
           if (!all_finite(k.position) || !all_finite(k.velocity) || !all_finite(k.acceleration) ||
-              max_abs(k.position) > scale)
+              !(max_abs(k.position) <= scale)) {
             ++bad_output;
+            ADD_FAILURE() << "t=" << at << " p=" << k.position[0] << "," << k.position[1] << "," << k.position[2]
+                          << " v=" << k.velocity[0] << " a=" << k.acceleration[0] << " maxin=" << maxin;
+          }
         }
       } else {
         const double at = s.clock() + (u(rng) - 0.2) * 0.5;
@@ -351,5 +366,59 @@ TEST(Stream, SubnormalTruncationStaysFinite) {
     EXPECT_TRUE(all_finite(k.position) && all_finite(k.velocity) && all_finite(k.acceleration)) << t;
   }
   for (std::size_t i = 0; i < s.segments(); ++i) EXPECT_TRUE(std::isfinite(s.segment(i).inv_h));
+}
+}  // namespace
+
+namespace {
+// A point whose segment would overflow is refused (no inf or NaN gets out), the state unchanged.
+TEST(Stream, OverflowIsRefused) {
+  stream<double, 3> s(opts{});
+  ASSERT_EQ(s.push(P3{{0, 0, 0}}), status::ok);
+  EXPECT_EQ(s.push(P3{{7e307, 0, 0}}), status::bad_parameter);
+  EXPECT_EQ(s.pushed(), 1u);
+  EXPECT_EQ(s.push(P3{{1, 0, 0}}), status::ok);
+  for (double t = 0; t <= 3; t += 0.25) {
+    kinematics<double, 3> k;
+    ASSERT_EQ(s.peek(t, k), status::ok);
+    EXPECT_TRUE(all_finite(k.position) && all_finite(k.velocity) && all_finite(k.acceleration)) << t;
+  }
+  opts timed;
+  timed.knots = knot_rule::times;
+  stream<double, 3> st(timed);
+  ASSERT_EQ(st.push(P3{{0, 0, 0}}, 0.0), status::ok);
+  EXPECT_EQ(st.push(P3{{1, 0, 0}}, 1e-200), status::bad_parameter) << "acceleration 1e400 in the tail";
+}
+
+// Nothing accepted is lost: a push that would drop a segment the clock has not passed is refused.
+TEST(Stream, HistoryFullRefusesUnplayedSegments) {
+  opts o;
+  o.history = 8;
+  stream<double, 3> s(o);
+  std::size_t accepted = 0;
+  for (int i = 0; i < 12; ++i)
+    if (s.push(P3{{double(i), 0, 0}}) == status::ok) ++accepted;
+  EXPECT_EQ(accepted, 9u);  // 8 segments
+  kinematics<double, 3> k;
+  ASSERT_EQ(s.peek(0.5, k), status::ok) << "the first segment is still there";
+  EXPECT_EQ(s.push(P3{{9, 0, 0}}), status::history_full);
+  ASSERT_EQ(s.sample(3.5, k), status::ok);  // the clock passes three segments
+  for (int i = 9; i < 12; ++i) EXPECT_EQ(s.push(P3{{double(i), 0, 0}}), status::ok);
+  EXPECT_EQ(s.push(P3{{12, 0, 0}}), status::history_full);
+}
+
+TEST(Stream, ResetIsAFreshStream) {
+  for (const method& m : methods) {
+    SCOPED_TRACE(m.name);
+    auto o = options_of(m);
+    o.start = end_condition<double, 3>::given(P3{{1, 0, 0}});
+    stream<double, 3> used(o), fresh(o);
+    for (int i = 0; i < 5; ++i) push(used, P3{{100.0 * i, 3.0 * i, 0}}, 10.0 * i);
+    kinematics<double, 3> k;
+    used.sample(25, k);
+    used.reset();
+    EXPECT_EQ(snap(used), snap(fresh));
+    for (auto* s : {&used, &fresh}) ASSERT_EQ(push(*s, P3{{0, 0, 0}}, 0.0), status::ok);
+    EXPECT_EQ(snap(used), snap(fresh));
+  }
 }
 }  // namespace
