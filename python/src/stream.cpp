@@ -133,8 +133,12 @@ class py_stream {
         case tp::status::out_of_domain:
           fail_status(st, "retarget: at=" + number(at) + " must not precede the clock (" + number(double(s.clock())) +
                               ") and must lie in the segment the clock is in");
+        case tp::status::history_full:
+          fail_status(st, "retarget: the stream holds history= segments the clock has not passed yet; sample "
+                          "further first, or raise history=");
         default:
-          fail_status(st, "retarget: the new segment toward p overflows or underflows; scale the points");
+          fail_status(st, "retarget: the new segment toward p would overflow (its knot interval, velocity or "
+                          "acceleration); scale the points");
       }
     }, s_);
   }
@@ -206,7 +210,9 @@ class py_stream {
   void finish() {
     std::visit([&](auto& s) {
       const tp::status st = s.finish();
-      if (st != tp::status::ok) fail_status(st, "finish: the final segment overflows or underflows; scale the points");
+      if (st == tp::status::history_full)
+        fail_status(st, "finish: the stream holds history= segments the clock has not passed yet; sample further first");
+      if (st != tp::status::ok) fail_status(st, "finish: the final segment would overflow; scale the points");
     }, s_);
   }
 
@@ -264,8 +270,12 @@ class py_stream {
         fail_status(st, what + (tp::all_finite(p) ? ": time is not finite" : ": the point is not finite"));
       case tp::status::not_increasing:
         fail_status(st, what + ": time=" + number(*time) + " must be later than the previous time " + number(last_time_));
+      case tp::status::history_full:
+        fail_status(st, what + ": the stream holds history= segments the clock has not passed yet; sample "
+                                "further first, or raise history=");
       default:
-        fail_status(st, what + ": the knot interval to this point overflows or underflows; scale the points");
+        fail_status(st, what + ": the segment to this point would overflow (its knot interval, velocity or "
+                                "acceleration); scale the points or the times");
     }
   }
 

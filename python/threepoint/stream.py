@@ -62,8 +62,6 @@ class Stream:
         start_kind, start_tangent = _args.end_condition(start, "start", d) if 1 <= d <= 4 else ("extend", None)
         end_kind, end_tangent = _args.end_condition(end, "end", d) if 1 <= d <= 4 else ("extend", None)
         hist = _args.as_index(history, "history")
-        if hist < 0:
-            raise ValueError(f"history: must be at least 4 segments, got {hist}")
         self._s = _CoreStream(
             d,
             dt == np.float32,

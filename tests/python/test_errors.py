@@ -190,14 +190,16 @@ def test_retarget_errors():
 
 def test_stream_evaluate_errors():
     s = tp.Stream(1, alpha=1.0, history=4)
-    s.push_many(np.arange(10.0)[:, None])
+    s.push_many(np.arange(5.0)[:, None])
+    s.evaluate(3.0)  # the clock passes three segments, so the ring may drop them
+    s.push_many(np.arange(5.0, 8.0)[:, None])
     with pytest.raises(tp.InvalidInput, match=r"evaluate: t\[0\] = 0 precedes the oldest retained segment") as e:
         s.evaluate(0.0)
     assert e.value.status == "out_of_domain"
     with pytest.raises(tp.InvalidInput, match=r"evaluate: t\[1\] = nan is not finite"):
-        s.peek([8.0, np.nan])
+        s.peek([7.0, np.nan])
     with pytest.raises(ValueError, match=r"derivative: must be 0, 1 or 2, got -1"):
-        s.evaluate(8.0, derivative=-1)
+        s.evaluate(7.0, derivative=-1)
 
 
 @pytest.mark.parametrize(
