@@ -444,6 +444,7 @@ def cases_for(method):
         add("%s_huge_1e150_%s_2d" % (M, label), rule, pf, scaled(2.0 ** 500), dtypes=f64)
         add("%s_large_offset_1e6_%s_2d" % (M, label), rule, pf, offset, dtypes=f64)
     add("%s_huge_1e150_power_beta_1_2d" % M, "power", const(1.0), scaled(2.0 ** 500), dtypes=f64)
+    add("%s_tiny_1em150_power_beta_1_2d" % M, "power", const(1.0), scaled(2.0 ** -500), dtypes=f64)
     add("%s_big_timestamps_1e9_2d" % M, "times", lambda rng, n: [1.0e9 + 0.01 * j for j in range(n)],
         rand_pts(2), dtypes=f64)
     add("%s_big_timestamps_1e9_tangent_start_2d" % M, "times", lambda rng, n: [1.0e9 + 0.01 * j for j in range(n)],

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,9 +90,14 @@ struct spline {
     std::size_t prev_live = m;  // none yet
     for (std::size_t j = 0; j < m; ++j) {
       segs[j] = hermite_segment<T, N>::make(knots[j], h[j], points[j], points[j + 1], tangent[j], tangent[j + 1]);
+      // coefficients, velocity and acceleration must stay finite (c / h, c / h^2)
       for (int k = 0; k < 4; ++k)
-        if (!all_finite(segs[j].c[k]))
-          fail(status::bad_parameter, "segment " + std::to_string(j) + " overflows; scale the points");
+        for (int i = 0; i < N; ++i) {
+          const T c = T(6) * segs[j].c[k].v[i];
+          if (!std::isfinite(c) || !std::isfinite((c * segs[j].inv_h) * segs[j].inv_h))
+            fail(status::bad_parameter, "segment " + std::to_string(j) + " overflows (its coefficients or derivatives); scale the " +
+                                            (param.rule == knot_rule::times ? "points or the times" : "points"));
+        }
       loop_free[j] = guarantees_no_loop(j, h, prev_live, next_live[j + 1]) ? 1 : 0;
       if (h[j] > 0) prev_live = j;
     }
@@ -156,9 +162,13 @@ struct spline {
                                          "] <= times[" + std::to_string(i - 1) + "]");
     }
     if (param.rule == knot_rule::times)
-      for (std::size_t i = 0; i + 1 < nv; ++i)
-        if (!std::isfinite(param.values[i + 1] - param.values[i]))
+      for (std::size_t i = 0; i + 1 < nv; ++i) {
+        const T dt = param.values[i + 1] - param.values[i];
+        if (!std::isfinite(dt))
           fail(status::bad_parameter, "times: the interval after times[" + std::to_string(i) + "] overflows");
+        if (!(dt >= std::numeric_limits<T>::min()))
+          fail(status::bad_parameter, "times: the interval after times[" + std::to_string(i) + "] is subnormal (too small to divide by)");
+      }
     if (start.kind == end_kind::tangent && !all_finite(start.tangent))
       fail(status::not_finite, "start tangent is not finite");
     if (end.kind == end_kind::tangent && !all_finite(end.tangent))

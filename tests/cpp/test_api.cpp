@@ -60,6 +60,10 @@ TEST(Api, RejectsBadInputWithAMessage) {
   auto g = gen(tangent_rule::three_point, param::uniform(1.0));
   g.start = end_condition<double, 2>::given({{nan, 0}});
   expect_error(g, status::not_finite, "start tangent");
+  expect_error(gen(tangent_rule::three_point, param::timestamps({0, 1e-310, 1}), {{{0, 0}}, {{0, 0}}, {{1, 1}}}),
+               status::bad_parameter, "times: the interval after times[0] is subnormal");
+  expect_error(gen(tangent_rule::three_point, param::timestamps({0, 1e-300, 1}), {{{0, 0}}, {{1, 1}}, {{1, 2}}}),
+               status::bad_parameter, "scale the points or the times");
 }
 
 TEST(Api, CheckedClampedUnchecked) {

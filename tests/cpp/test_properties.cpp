@@ -128,7 +128,7 @@ TEST(Properties, Invariance) {
         const double t2 = c.knots == knot_rule::power ? t * knot_scale : t;
         const auto want = map(c1.evaluate_clamped(t));
         const auto got = c2.evaluate_clamped(t2);
-        EXPECT_LE(tpt::dist_inf(want, got), 1e-10 * (1 + max_abs(want))) << "s=" << s;
+        EXPECT_LE(tpt::dist_inf(want, got), 1e-12 * (1 + max_abs(want))) << "s=" << s;
       }
     }
   }

@@ -117,9 +117,10 @@ void check_case(const json& c, double rtol) {
       const pt<T, N> want = to_pt<T, N>(s.at(what[q]));
       const double err = static_cast<double>(tpt::dist_inf(got[q], want));
       bool ok = err <= rtol * tol[q] + std::numeric_limits<double>::min();
-      if (!ok && q == 2 && s.contains("d2_left")) {
-        // at an interior knot the second derivative is two-valued (C1, not C2): the side the
-        // computed knot put t on may be the other one; judge it by that segment's tolerance
+      if (!ok && q == 2 && s.contains("d2_left") && c.at("knots") == "power") {
+        // at an interior knot the second derivative is two-valued (C1, not C2): computed power-rule
+        // knots may put t on the other side; judge it by that segment's tolerance (uniform and
+        // timed knots are exact, so there the assigned side must match)
         double other_tol = seg_tol[seg][2];
         for (std::size_t r = seg; r-- > 0;)  // nearest sampled (not skipped) segment on each side
           if (seg_tol[r][2] > 0) { other_tol = std::max(other_tol, seg_tol[r][2]); break; }

@@ -70,9 +70,10 @@ def check_case(case, dtype, rtol):
         ok = err <= rtol * tol[:, q] + np.finfo(np.float64).tiny
         if name == "d2":
             for i, s in enumerate(samples):
-                if not ok[i] and "d2_left" in s:
-                    # two-valued at an interior knot (C1, not C2): the computed knot may put t on the
-                    # other side; judge it by the nearest sampled segments on each side
+                if not ok[i] and "d2_left" in s and case["knots"] == "power":
+                    # two-valued at an interior knot (C1, not C2): a computed power-rule knot may put t
+                    # on the other side; judge it by the nearest sampled segments on each side (uniform
+                    # and timed knots are exact: there the assigned side must match)
                     r = seg[i]
                     other = [seg_tol[r, 2]]
                     left = [j for j in range(r - 1, -1, -1) if seg_tol[j, 2] > 0][:1]
