@@ -14,7 +14,9 @@
 #include "status.hpp"
 #include "tangent_rules.hpp"
 
-#if defined(__SSE2__)
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -178,18 +180,22 @@ class curve {
 
 #if defined(__SSE2__)
   void sample_streaming(std::size_t per_segment, T step, int derivative, T* out) const noexcept {
-    constexpr std::size_t cap = 4096 / sizeof(T);  // values per tile
-    alignas(64) T tile[cap];
+    constexpr std::size_t cap = 4096 / sizeof(T), line = 64 / sizeof(T);  // values per tile, per cache line
+    alignas(64) T tile[cap + line];
     std::size_t fill = 0;
     T* dst = out;
+    // plain stores up to the first cache-line boundary; after that only whole lines are streamed
+    // (a line written partly by streaming and partly by plain stores is slow)
+    std::size_t head = reinterpret_cast<std::uintptr_t>(out) % sizeof(T) != 0
+                           ? std::size_t(-1)  // not even T-aligned: plain stores throughout
+                           : ((64 - reinterpret_cast<std::uintptr_t>(out) % 64) % 64) / sizeof(T);
     for (const segment_type& s : segments_) {
       for (std::size_t i0 = 0; i0 < per_segment;) {
         std::size_t k = per_segment - i0;
         const std::size_t room = (cap - fill) / N;
         if (k > room) k = room;
         if (k == 0) {
-          dst = stream_copy(dst, tile, fill);
-          fill = 0;
+          dst = stream_lines(dst, tile, fill, head);
           continue;
         }
         sample_segment(s, i0, k, step, derivative, tile + fill);
@@ -197,20 +203,39 @@ class curve {
         i0 += k;
       }
     }
-    stream_copy(dst, tile, fill);
+    for (std::size_t i = 0; i < fill; ++i) dst[i] = tile[i];  // the last partial line
     _mm_sfence();
   }
-  // Copy n values to dst with non-temporal stores where dst is 16-byte aligned; returns dst + n.
-  static T* stream_copy(T* dst, const T* src, std::size_t n) noexcept {
+  // Writes the tile's whole cache lines to dst (the first `head` values with plain stores, until
+  // dst is line-aligned) and moves what is left of a line to the front of the tile.
+  static T* stream_lines(T* dst, T* tile, std::size_t& fill, std::size_t& head) noexcept {
+    constexpr std::size_t line = 64 / sizeof(T);
     std::size_t i = 0;
-    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = src[i];
-    if constexpr (sizeof(T) == 8) {
-      for (; i + 2 <= n; i += 2) _mm_stream_pd(reinterpret_cast<double*>(dst + i), _mm_loadu_pd(reinterpret_cast<const double*>(src + i)));
-    } else if constexpr (sizeof(T) == 4) {
-      for (; i + 4 <= n; i += 4) _mm_stream_ps(reinterpret_cast<float*>(dst + i), _mm_loadu_ps(reinterpret_cast<const float*>(src + i)));
+    for (; i < fill && head > 0; ++i, --head) dst[i] = tile[i];
+    if (head == 0) {
+      const std::size_t lines_end = i + (fill - i) / line * line;
+#if defined(__AVX__)
+      for (; i < lines_end; i += 32 / sizeof(T)) {
+        if constexpr (sizeof(T) == 8) {
+          _mm256_stream_pd(reinterpret_cast<double*>(dst + i), _mm256_loadu_pd(reinterpret_cast<const double*>(tile + i)));
+        } else {
+          _mm256_stream_ps(reinterpret_cast<float*>(dst + i), _mm256_loadu_ps(reinterpret_cast<const float*>(tile + i)));
+        }
+      }
+#else
+      for (; i < lines_end; i += 16 / sizeof(T)) {
+        if constexpr (sizeof(T) == 8) {
+          _mm_stream_pd(reinterpret_cast<double*>(dst + i), _mm_loadu_pd(reinterpret_cast<const double*>(tile + i)));
+        } else {
+          _mm_stream_ps(reinterpret_cast<float*>(dst + i), _mm_loadu_ps(reinterpret_cast<const float*>(tile + i)));
+        }
+      }
+#endif
     }
-    for (; i < n; ++i) dst[i] = src[i];
-    return dst + n;
+    const std::size_t rest = fill - i;
+    for (std::size_t j = 0; j < rest; ++j) tile[j] = tile[i + j];
+    fill = rest;
+    return dst + i;
   }
 #endif
 
