@@ -35,6 +35,18 @@ else()
 endif()
 add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=${_tp_count})
 
+# The same API tests built for this machine's CPU (-march=native), so that the AVX paths of the
+# sampler run too (the plain build exercises SSE2).
+if(NOT THREEPOINT_SANITIZE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native THREEPOINT_HAVE_MARCH_NATIVE)
+  if(THREEPOINT_HAVE_MARCH_NATIVE)
+    threepoint_test(threepoint_tests_native cpp/main.cpp cpp/test_api.cpp)
+    target_compile_options(threepoint_tests_native PRIVATE -O2 -march=native)
+    add_test(NAME cpp.api.native COMMAND threepoint_tests_native)
+  endif()
+endif()
+
 # Misuse must not compile: an integer scalar.
 add_executable(threepoint_compile_fail_int EXCLUDE_FROM_ALL compile_fail/int_scalar.cpp)
 target_link_libraries(threepoint_compile_fail_int PRIVATE threepoint::threepoint)
