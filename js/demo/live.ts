@@ -94,7 +94,9 @@ export class LiveView implements View {
           ++n;
         }
       }
-      if (s.ready() && s.peek(s.readyUntil(), this.k) === Status.ok) {
+      // the output plays up to the ready end: sample() moves the clock there, so that the ring may
+      // drop the segments behind it (a push that would drop one not yet played is history_full)
+      if (s.ready() && s.sample(s.readyUntil(), this.k) === Status.ok) {
         l.buf[2 * n] = this.k.position[0]!;
         l.buf[2 * n + 1] = this.k.position[1]!;
         ++n;

@@ -1,7 +1,10 @@
 // One-shot evaluation (oneshot.hpp): one point of segment r straight from its control points, with
 // no per-segment state. This is the setting of the paper's Table 1, and a game's, which evaluates
-// each entity once per frame. Interior segments only (the end conditions need the curve); a
-// coincident neighbour under the power rule gives a zero tangent (the limit for beta < 1, ERRATA E).
+// each entity once per frame. Interior segments only (the end conditions need the curve). With only
+// these points there is nothing to look through, so a coincident neighbour under the power rule is
+// handled locally, unlike the curve (docs/math.md): for TPS, P_{r-1} = P_r gives a zero start
+// tangent (the limit for beta < 1, ERRATA E); for CR, a coincident neighbour is replaced by the
+// segment's own chord (the `extend` rule at that side).
 // Every function writes into `out` and, after the first call for a dimension, allocates nothing.
 import { powerInterval, type Interval } from './knotRules.js';
 import { DBL_MIN, dot, type Point, type PointLike } from './point.js';
@@ -112,7 +115,7 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     for (let i = 0; i < N; ++i) out[i] = p0[i]!;
     return out;
   }
-  if (!(s0 > 0) || !(s2 > 0)) { // a coincident neighbour: look through it as the curve does
+  if (!(s0 > 0) || !(s2 > 0)) { // a coincident neighbour: that side as under `extend`
     const q0 = makeQuotient(s.d0, s0, s.q0), q1 = makeQuotient(s.d, s1, s.q1), q2 = makeQuotient(s.d2, s2, s.q2);
     const a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
     catmullRomTangent(a, q1, 1, s.a);
@@ -126,7 +129,8 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
-  const a0 = s1 * s1 / s0 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = s1 * s1 / s2 * i12;
+  // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
+  const a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
   for (let i = 0; i < N; ++i) {
     s.a[i] = a0 * s.d0[i]! + a1 * s.d[i]!;
     s.b[i] = b1 * s.d[i]! + b2 * s.d2[i]!;

@@ -18,11 +18,15 @@ export type PointsInput = ArrayLike<ArrayLike<number>> | { data: ArrayLike<numbe
 // segment (n - 1 values), or one time per point.
 export interface Parameterization {
   rule: KnotRule;
-  values: ArrayLike<number>;
+  values: ArrayLike<number>; // empty: classic() (uniform knots only)
   perSegment: boolean; // values holds one alpha or beta per segment (n - 1), not one for all
 }
 
 export const Parameterization = {
+  // Uniform knots with the tangent rule's classic alpha: 1 for TPS (eq. 2), 0.5 for CR (eq. 3).
+  classic(): Parameterization {
+    return { rule: 'uniform', values: [], perSegment: false };
+  },
   uniform(alpha: number | ArrayLike<number>): Parameterization {
     return typeof alpha === 'number'
       ? { rule: 'uniform', values: [alpha], perSegment: false }
@@ -45,7 +49,8 @@ export const Parameterization = {
 };
 
 // The options of ThreePointSpline / CatmullRomSpline: at most one of alpha, beta, times (none:
-// alpha = 1, as the C++ default); `end` is used by Catmull-Rom only (but validated for both).
+// Parameterization.classic(), the C++ default: alpha = 1 for TPS, 0.5 for CR); `end` is used by
+// Catmull-Rom only (but validated for both).
 export interface SplineOptions {
   alpha?: number | ArrayLike<number>;
   beta?: number | ArrayLike<number>;
@@ -100,7 +105,7 @@ function endKind(e: EndConditionLike | undefined, name: string): EndKind {
 export class Spline {
   points: PointsInput;
   rule: TangentRule = 'threePoint';
-  param: Parameterization = Parameterization.uniform(1);
+  param: Parameterization = Parameterization.classic();
   start: EndConditionLike = { kind: 'extend' };
   end: EndConditionLike = { kind: 'extend' }; // used by Catmull-Rom only
 
@@ -142,7 +147,10 @@ export function buildParts(g: Spline): CurveParts {
   const perSegment = g.param.perSegment === true;
   validate(pr, values, perSegment, P, n, N, g.start, g.end, start, end);
 
-  const value = (j: number): number => (perSegment ? values[j]! : values[0]!);
+  const value = (j: number): number => {
+    if (values.length === 0) return rule === 'threePoint' ? 1 : 0.5; // classic()
+    return perSegment ? values[j]! : values[0]!;
+  };
   const scale = (j: number): number => (pr === 'uniform' ? uniformScale(rule, value(j)) : 1);
 
   const m = n - 1; // segments
@@ -233,6 +241,8 @@ function validate(pr: KnotRule, values: Float64Array, perSegment: boolean, P: Fl
   const name = pr === 'uniform' ? 'alpha' : pr === 'power' ? 'beta' : 'times';
   if (pr === 'times') {
     if (nv !== n) fail(Status.sizeMismatch, `times: need one time per point (${n}), got ${nv}`);
+  } else if (pr === 'uniform' && nv === 0 && !perSegment) {
+    // classic(): the rule's own alpha
   } else if (perSegment ? nv !== n - 1 : nv !== 1) {
     fail(Status.sizeMismatch, `${name}: need ${perSegment ? `one value per segment (${n - 1})` : 'one value'}, got ${nv}`);
   }
@@ -266,7 +276,7 @@ function paramOf(o: SplineOptions): Parameterization {
   if (given > 1) fail(Status.badParameter, 'options: give one of alpha, beta, times, not several');
   if (o.beta !== undefined) return Parameterization.power(o.beta);
   if (o.times !== undefined) return Parameterization.timestamps(o.times);
-  return Parameterization.uniform(o.alpha ?? 1);
+  return o.alpha !== undefined ? Parameterization.uniform(o.alpha) : Parameterization.classic();
 }
 
 // Three-Point-Spline: backward-difference tangents, no look-ahead (paper sect. 2 and 3).
@@ -279,7 +289,7 @@ export class ThreePointSpline extends Curve {
 }
 
 // Catmull-Rom: three-point (Barry-Goldman) tangents, one point of look-ahead (eq. (3), (9)).
-// `alpha` 0.5 is the classic uniform CR; `beta` 0.5 centripetal, 1 chordal.
+// `alpha` 0.5 (the default) is the classic uniform CR; `beta` 0.5 centripetal, 1 chordal.
 export class CatmullRomSpline extends Curve {
   constructor(points: PointsInput, options: SplineOptions = {}) {
     const c = buildParts(new Spline(points, 'catmullRom', paramOf(options), options.start, options.end));

@@ -11,6 +11,7 @@ export const Status = {
   notIncreasing: 'not_increasing', // timestamps that do not increase strictly
   outOfDomain: 'out_of_domain', // a parameter outside [k_0, k_{n-1}] or outside the current segment
   notReady: 'not_ready', // a stream that has no segment to sample yet
+  historyFull: 'history_full', // a stream would have to drop a segment its clock has not passed yet
 } as const;
 
 export type Status = (typeof Status)[keyof typeof Status];

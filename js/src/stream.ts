@@ -15,7 +15,7 @@ export interface StreamOptions {
   dim?: number; // coordinates per point (C++: the template parameter N); default 2
   rule?: TangentRule; // default 'threePoint'
   knots?: KnotRule; // uniform (alpha), power (beta) or times (push with a time); default 'uniform'
-  alpha?: number; // uniform knots: eq. (2) / (3); default 1
+  alpha?: number; // uniform knots: eq. (2) / (3); unset: 1 for TPS, 0.5 for CR (the classic alpha)
   beta?: number; // power knots: s = |D|^beta, eq. (7); default 0.5
   timeScale?: number; // parameter-driven clock: a segment lasts f (uniform) or f s_r (power); default 1
   start?: EndConditionLike; // default extend
@@ -23,14 +23,14 @@ export interface StreamOptions {
   horizon?: number; // how far the output may run past the newest ready point, then it holds; <= 0: the newest segment's length
   retargetBeta0?: number; // 0: retarget is C1 (eq. 12 with beta_0 = 0); otherwise G1 with m = P' / |P'|^beta_0
   catchUp?: number; // times: a late segment lasts at least this fraction of its data interval; default 0.5
-  history?: number; // segments kept for sampling behind the clock; default 16
+  history?: number; // segments kept; a push that would drop one the clock has not passed is refused; default 16
 }
 
 export interface StreamSettings {
   readonly dim: number;
   readonly rule: TangentRule;
   readonly knots: KnotRule;
-  readonly alpha: number;
+  readonly alpha: number | undefined; // undefined: 1 for TPS, 0.5 for CR (C++: an empty std::optional)
   readonly beta: number;
   readonly timeScale: number;
   readonly start: Readonly<EndCondition>;
@@ -52,9 +52,9 @@ function settingsOf(o: StreamOptions): StreamSettings {
   if (rule !== 'threePoint' && rule !== 'catmullRom') bad(`rule must be 'threePoint' or 'catmullRom', got ${String(rule)}`);
   const knots = o.knots ?? 'uniform';
   if (knots !== 'uniform' && knots !== 'power' && knots !== 'times') bad(`knots must be 'uniform', 'power' or 'times', got ${String(knots)}`);
-  const alpha = o.alpha ?? 1, beta = o.beta ?? 0.5, timeScale = o.timeScale ?? 1, horizon = o.horizon ?? 0;
+  const alpha = o.alpha, beta = o.beta ?? 0.5, timeScale = o.timeScale ?? 1, horizon = o.horizon ?? 0;
   const retargetBeta0 = o.retargetBeta0 ?? 0, catchUp = o.catchUp ?? 0.5, history = o.history ?? 16;
-  if (!Number.isFinite(alpha)) throw new InvalidInput(Status.notFinite, 'threepoint stream: alpha is not finite');
+  if (alpha !== undefined && !Number.isFinite(alpha)) throw new InvalidInput(Status.notFinite, 'threepoint stream: alpha is not finite');
   if (!Number.isFinite(beta) || beta < 0) bad('beta must be finite and >= 0');
   if (!Number.isFinite(timeScale) || !(timeScale > 0)) bad('timeScale must be finite and > 0');
   if (!Number.isFinite(horizon)) bad('horizon must be finite');
@@ -77,6 +77,25 @@ function endOf(e: EndConditionLike | undefined, name: string, dim: number): EndC
     if (!allFinite(tangent, dim)) throw new InvalidInput(Status.notFinite, `threepoint stream: ${name} tangent is not finite`);
   }
   return { kind, tangent };
+}
+
+// A segment the stream may keep: coefficients, velocity and acceleration all finite (C++: the
+// static member well_formed).
+function wellFormed(s: HermiteSegment): boolean {
+  const N = s.dim, c = s.c, ih = s.invH;
+  for (let k = 0; k < 4; ++k)
+    for (let i = 0; i < N; ++i) {
+      const x = 6 * c[k * N + i]!;
+      if (!Number.isFinite(x) || !Number.isFinite((x * ih) * ih)) return false;
+    }
+  return true;
+}
+// The tail from an anchor with tangent m over horizon H stays finite (position, acceleration)
+// (C++: the static member tail_ok).
+function tailOk(m: PointLike, H: number, N: number): boolean {
+  for (let i = 0; i < N; ++i)
+    if (!Number.isFinite(m[i]! * H) || !Number.isFinite(m[i]! / H)) return false;
+  return true;
 }
 
 export class Stream {
@@ -104,7 +123,6 @@ export class Stream {
   private pushed_ = 0;
   // scratch, so that no call allocates (the C++ locals)
   private readonly in_: Float64Array; // the caller's point
-  private readonly p0_: Float64Array;
   private readonly d_: Float64Array;
   private readonly di_: Float64Array; // interval()'s chord
   private readonly m0_: Float64Array;
@@ -115,25 +133,32 @@ export class Stream {
   private readonly absent_: ChordQuotient;
   private readonly iv_: Interval = { h: 0 };
   private readonly k_: Kinematics; // sample / evaluate
-  private readonly kt_: Kinematics; // the tail at the clock
+  private readonly kt_: Kinematics; // the tail at the clock (pendingChord)
+  private readonly kf_: Kinematics; // resumeState: where the curve goes on from
   private readonly kr_: Kinematics; // retarget
   private readonly k0_: Kinematics; // retarget: the start of the current segment
   private readonly ta_: Kinematics; // commitTail
   private readonly tb_: Kinematics;
   private readonly tc_: Kinematics;
+  private readonly seg_: HermiteSegment; // the segment a call would append (candidate)
+  private readonly cut_: HermiteSegment; // retarget: the current segment cut at `at`
+  private readonly tseg_: HermiteSegment; // commitTail: one piece of the tail
 
   // Validates the options (throws InvalidInput) and allocates the fixed state.
   constructor(options: StreamOptions = {}) {
     const o = settingsOf(options);
     this.opt_ = o;
     const N = (this.N = o.dim);
-    for (let i = 0; i < o.history; ++i) this.ring_.push(new HermiteSegment(N));
     const v = (): Float64Array => new Float64Array(N);
-    this.pa_ = v(); this.ma_ = v(); this.pp_ = v(); this.in_ = v(); this.p0_ = v(); this.d_ = v(); this.di_ = v();
+    this.pa_ = v(); this.ma_ = v(); this.pp_ = v(); this.in_ = v(); this.d_ = v(); this.di_ = v();
     this.m0_ = v(); this.m1_ = v(); this.mr_ = v();
     this.qp_ = chordQuotient(N); this.q_ = chordQuotient(N); this.qpl_ = chordQuotient(N); this.absent_ = chordQuotient(N);
-    this.k_ = makeKinematics(N); this.kt_ = makeKinematics(N); this.kr_ = makeKinematics(N); this.k0_ = makeKinematics(N);
-    this.ta_ = makeKinematics(N); this.tb_ = makeKinematics(N); this.tc_ = makeKinematics(N);
+    this.k_ = makeKinematics(N); this.kt_ = makeKinematics(N); this.kf_ = makeKinematics(N); this.kr_ = makeKinematics(N);
+    this.k0_ = makeKinematics(N); this.ta_ = makeKinematics(N); this.tb_ = makeKinematics(N); this.tc_ = makeKinematics(N);
+    this.seg_ = new HermiteSegment(N); this.cut_ = new HermiteSegment(N); this.tseg_ = new HermiteSegment(N);
+    if (o.start.kind === 'tangent' && !tailOk(o.start.tangent, this.horizon(), N))
+      bad('start tangent too large for the horizon (its extrapolation overflows)');
+    for (let i = 0; i < o.history; ++i) this.ring_.push(new HermiteSegment(N));
   }
 
   settings(): StreamSettings { return this.opt_; }
@@ -165,16 +190,21 @@ export class Stream {
   finish(): Status {
     if (!this.hasPending_) return Status.ok;
     const late = this.hasClock_ && this.clock_ > this.ka_; // the output already ran past the anchor: rejoin first
-    const s = this.pendingChord(late, this.qpl_);
+    const qp = this.qpl_;
+    const s = this.pendingChord(late, qp);
     if (s !== Status.ok) return s;
-    if (late) {
-      this.commitTail(this.clock_);
-      copyQuotient(this.qpl_, this.qp_);
+    const seg = this.seg_, mp = this.m1_;
+    if (qp.present) {
+      const o = this.opt_;
+      knotTangent(o.rule, qp, this.absent_, this.scale(), o.start, o.end, mp);
+      const c = this.candidate(late, qp.h, this.pp_, mp, seg);
+      if (c !== Status.ok) return c;
     }
+    if (!this.roomFor((late ? this.tailPieces(this.clock_) : 0) + (qp.present ? 1 : 0), this.count_)) return Status.historyFull;
+    if (late) this.commitTail(this.clock_);
+    copyQuotient(qp, this.qp_);
     this.hasPending_ = false;
-    if (!this.qp_.present) return Status.ok;
-    const o = this.opt_;
-    this.finalizePending(knotTangent(o.rule, this.qp_, this.absent_, this.scale(), o.start, o.end, this.m1_));
+    if (qp.present) this.finalizePending(seg, mp);
     return Status.ok;
   }
 
@@ -209,7 +239,7 @@ export class Stream {
     const N = this.N, P = out.position, V = out.velocity, A = out.acceleration;
     if (t > this.ka_ || count === 0) { // tailAt(t)
       const o = this.opt_;
-      const H = o.horizon > 0 ? o.horizon : this.lastH_ > 0 ? this.lastH_ : o.timeScale;
+      const H = o.horizon > 0 ? o.horizon : this.lastH_ > 0 ? this.lastH_ : this.hasPending_ ? this.qp_.h : o.timeScale;
       const known = this.maKnown_, pa = this.pa_, ma = this.ma_;
       let tau = t - this.ka_;
       if (tau < 0) tau = 0;
@@ -293,24 +323,44 @@ export class Stream {
   domainBegin(): number { return this.count_ > 0 ? this.ringAt(0).t0 : this.ka_; }
   ready(): boolean { return this.countPoints_ > 0; }
 
+  // Back to the state after construction, keeping the ring's allocation.
   reset(): void {
     this.head_ = this.count_ = 0;
+    this.ka_ = this.anchorDataTime_ = this.lastDataTime_ = this.lastH_ = this.pendingDataTime_ = this.clock_ = 0;
+    this.pa_.fill(0); this.ma_.fill(0); this.pp_.fill(0);
+    this.qp_.q.fill(0);
+    this.qp_.h = 0;
+    this.qp_.present = false;
+    this.maKnown_ = this.hasPending_ = this.hasClock_ = false;
     this.countPoints_ = this.pushed_ = 0;
-    this.hasPending_ = this.hasClock_ = false;
   }
 
   // ---- the ring of final segments -----------------------------------------------------------
   private ringAt(i: number): HermiteSegment {
     return this.ring_[(this.head_ + i) % this.ring_.length]!;
   }
-  // append(segment_type::make(...)) in C++, built in the ring slot itself
-  private append(t0: number, h: number, p0: PointLike, p1: PointLike, m0: PointLike, m1: PointLike): void {
+  // Copies s into the ring (the slots are allocated once; s is a scratch segment).
+  private append(s: HermiteSegment): void {
     if (this.count_ === this.ring_.length) { // drop the oldest
       this.head_ = (this.head_ + 1) % this.ring_.length;
       --this.count_;
     }
-    this.ringAt(this.count_++).set(t0, h, p0, p1, m0, m1);
+    this.ringAt(this.count_++).copyFrom(s);
   }
+  // Whether k more segments fit when `count` are kept: every segment they would push out of the
+  // ring must be behind the clock, so that nothing the output has not reached is lost.
+  private roomFor(k: number, count: number): boolean {
+    const cap = this.ring_.length;
+    if (count + k <= cap) return true;
+    if (count === 0) return true; // only new tail pieces (behind the clock) would go
+    if (!this.hasClock_) return false;
+    const drop = count + k - cap;
+    return this.ringAt((drop < count ? drop : count) - 1).t1() <= this.clock_;
+  }
+  private horizonAfter(h: number): number {
+    return this.opt_.horizon > 0 ? this.opt_.horizon : h;
+  }
+
   // Newest retained segment containing t (right-continuous, skipped segments passed over).
   private find(t: number): number {
     let i = this.count_;
@@ -325,11 +375,14 @@ export class Stream {
   // p = P_a + m (tau - tau^2 / 2H) for tau < H, velocity m (1 - tau/H): C1 into a stop at P_a + m H / 2.
   private horizon(): number {
     if (this.opt_.horizon > 0) return this.opt_.horizon;
-    return this.lastH_ > 0 ? this.lastH_ : this.opt_.timeScale;
+    if (this.lastH_ > 0) return this.lastH_;
+    return this.hasPending_ ? this.qp_.h : this.opt_.timeScale; // CR before its first final segment: the pending chord
   }
   private tailAt(t: number, k: Kinematics): Kinematics {
+    return this.tailAfter(t - this.ka_, k);
+  }
+  private tailAfter(tau: number, k: Kinematics): Kinematics {
     const N = this.N, H = this.horizon(), known = this.maKnown_, pa = this.pa_, ma = this.ma_;
-    let tau = t - this.ka_;
     if (tau < 0) tau = 0;
     if (tau < H) {
       const s = tau - tau * tau / (2 * H), v = 1 - tau / H, a = -1 / H;
@@ -352,17 +405,25 @@ export class Stream {
   }
   // Record the tail from readyUntil() to t as segments, and make t the new anchor (used when a
   // late point rejoins and by retarget inside the tail). A Hermite piece reproduces the quadratic.
+  // The pieces get their lengths from tau, not from differences of knots, so that the chain stays
+  // continuous even where k_a + H rounds to k_a (knots far larger than the horizon).
   private commitTail(t: number): void {
-    const H = this.horizon();
-    const tEnd = t < this.ka_ + H ? t : this.ka_ + H;
-    const a = this.tailAt(this.ka_, this.ta_), b = this.tailAt(tEnd, this.tb_);
-    if (tEnd > this.ka_) this.append(this.ka_, tEnd - this.ka_, a.position, b.position, a.velocity, b.velocity);
-    const c = this.tailAt(t, this.tc_);
-    if (t > tEnd) this.append(tEnd, t - tEnd, b.position, c.position, b.velocity, c.velocity);
+    const H = this.horizon(), tau = t - this.ka_;
+    const tauEnd = tau < H ? tau : H;
+    const a = this.tailAfter(0, this.ta_), b = this.tailAfter(tauEnd, this.tb_), c = this.tailAfter(tau, this.tc_);
+    const piece = this.tseg_;
+    if (tauEnd > 0) this.append(piece.set(this.ka_, tauEnd, a.position, b.position, a.velocity, b.velocity));
+    if (tau > tauEnd) this.append(piece.set(this.ka_ + tauEnd, tau - tauEnd, b.position, c.position, b.velocity, c.velocity));
     this.ka_ = t;
     this.pa_.set(c.position);
     this.ma_.set(c.velocity);
     this.maKnown_ = true;
+  }
+
+  private tailPieces(t: number): number {
+    const H = this.horizon(), tau = t - this.ka_;
+    const tauEnd = tau < H ? tau : H;
+    return (tauEnd > 0 ? 1 : 0) + (tau > tauEnd ? 1 : 0);
   }
 
   // ---- knots --------------------------------------------------------------------------------
@@ -386,7 +447,10 @@ export class Stream {
     return Number.isFinite(iv.h) && iv.h > 0 ? Status.ok : Status.badParameter;
   }
   private scale(): number {
-    return this.opt_.knots === 'uniform' ? uniformScale(this.opt_.rule, this.opt_.alpha) : 1;
+    const o = this.opt_;
+    if (o.knots !== 'uniform') return 1;
+    const alpha = o.alpha !== undefined ? o.alpha : o.rule === 'threePoint' ? 1 : 0.5;
+    return uniformScale(o.rule, alpha);
   }
 
   // ---- push ---------------------------------------------------------------------------------
@@ -407,110 +471,137 @@ export class Stream {
     return this.opt_.rule === 'threePoint' ? this.pushThreePoint(p, time) : this.pushCatmullRom(p, time);
   }
 
-  // The point the output is at now: the tail at the clock if the clock is past the anchor.
-  private startPoint(late: boolean, out: Float64Array): Float64Array {
-    if (late) out.set(this.tailAt(this.clock_, this.kt_).position);
-    else out.set(this.pa_);
+  // Where the curve goes on from, into `out`: the anchor, or for a late point the tail at the
+  // clock, so that the output rejoins from where it is, C1 (docs/streaming.md).
+  private resumeState(late: boolean, out: Kinematics): Kinematics {
+    if (late) return this.tailAt(this.clock_, out);
+    out.position.set(this.pa_);
+    out.velocity.set(this.ma_);
+    out.acceleration.fill(0);
     return out;
   }
-
-  // The chord from where the curve goes on to p: the anchor, or for a late point the clock, so
-  // that the output rejoins from where it is, C1 (docs/streaming.md). On success the tail already
-  // output is committed and p is counted. The quotient is written into this.q_.
-  private acceptFromAnchor(p: Point, time: number): Status {
-    const late = this.hasClock_ && this.clock_ > this.ka_;
-    const p0 = this.startPoint(late, this.p0_);
-    const s = this.interval(p0, late ? this.clock_ : this.ka_, this.anchorDataTime_, p, time, this.iv_);
+  // The chord from there to p, into q (nothing changes).
+  private chordTo(late: boolean, p: Point, time: number, q: ChordQuotient): Status {
+    const from = this.resumeState(late, this.kf_).position;
+    const s = this.interval(from, late ? this.clock_ : this.ka_, this.anchorDataTime_, p, time, this.iv_);
     if (s !== Status.ok) return s;
-    const q = makeQuotient(sub(p, p0, this.d_), this.iv_.h, this.q_);
-    if (!allFinite(q.q, this.N)) return Status.badParameter;
+    makeQuotient(sub(p, from, this.d_), this.iv_.h, q);
+    return allFinite(q.q, this.N) ? Status.ok : Status.badParameter;
+  }
+  // The segment the stream would append from where it goes on to `to` (length h, end tangent m1),
+  // into seg, checked to stay finite, also in the tail that would follow it.
+  private candidate(late: boolean, h: number, to: Point, m1: Point, seg: HermiteSegment): Status {
+    const from = this.resumeState(late, this.kf_);
+    seg.set(late ? this.clock_ : this.ka_, h, from.position, to, from.velocity, m1);
+    return wellFormed(seg) && tailOk(m1, this.horizonAfter(h), this.N) ? Status.ok : Status.badParameter;
+  }
+  // The point is accepted: the tail already output is recorded, p is counted.
+  private accept(late: boolean, time: number): void {
     if (late) this.commitTail(this.clock_);
     ++this.pushed_;
     this.lastDataTime_ = time;
-    return Status.ok;
   }
 
   // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
   private pushThreePoint(p: Point, time: number): Status {
-    const s = this.acceptFromAnchor(p, time);
-    if (s !== Status.ok) return s;
+    const late = this.hasClock_ && this.clock_ > this.ka_;
     const q = this.q_;
+    let s = this.chordTo(late, p, time, q);
+    if (s !== Status.ok) return s;
+    const seg = this.seg_, m1 = this.m1_;
+    if (q.present) {
+      threePointTangent(q, this.scale(), m1);
+      if (!late && !this.maKnown_) { // the first segment: its start tangent from the start condition
+        const m0 = knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_);
+        seg.set(this.ka_, q.h, this.pa_, p, m0, m1);
+        s = wellFormed(seg) && tailOk(m1, this.horizonAfter(q.h), this.N) ? Status.ok : Status.badParameter;
+      } else {
+        s = this.candidate(late, q.h, p, m1, seg);
+      }
+      if (s !== Status.ok) return s;
+    }
+    if (!this.roomFor((late ? this.tailPieces(this.clock_) : 0) + (q.present ? 1 : 0), this.count_)) return Status.historyFull;
+    this.accept(late, time);
     if (!q.present) return Status.ok; // repeated point under the power rule: skipped
-    const h = q.h;
-    const m1 = threePointTangent(q, this.scale(), this.m1_);
-    const m0 = this.maKnown_
-      ? this.ma_
-      : knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_);
-    this.append(this.ka_, h, this.pa_, p, m0, m1);
-    this.ka_ += h;
+    this.append(seg);
+    this.ka_ = seg.t0 + q.h;
     this.pa_.set(p);
     this.ma_.set(m1);
     this.maKnown_ = true;
     this.anchorDataTime_ = time;
-    this.lastH_ = h;
+    this.lastH_ = q.h;
     ++this.countPoints_;
     return Status.ok;
   }
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
   private pushCatmullRom(p: Point, time: number): Status {
+    const late = this.hasClock_ && this.clock_ > this.ka_;
+    const pieces = late ? this.tailPieces(this.clock_) : 0;
     if (!this.hasPending_) { // the first point after the anchor
-      const s = this.acceptFromAnchor(p, time);
-      if (s !== Status.ok) return s;
       const q = this.q_;
+      const s = this.chordTo(late, p, time, q);
+      if (s !== Status.ok) return s;
+      const m0 = q.present && !late && !this.maKnown_
+        ? knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_)
+        : this.resumeState(late, this.kf_).velocity;
+      if (!tailOk(m0, this.horizon(), this.N)) return Status.badParameter;
+      if (!this.roomFor(pieces, this.count_)) return Status.historyFull;
+      this.accept(late, time);
       if (!q.present) return Status.ok;
-      if (!this.maKnown_)
-        knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.ma_);
+      this.ma_.set(m0);
       this.maKnown_ = true;
       this.setPending(p, time, q);
       return Status.ok;
     }
-    // a late point: the output is already past the anchor, so the pending segment restarts from
-    // the clock (docs/streaming.md); computed first, committed only once p is accepted
-    const late = this.hasClock_ && this.clock_ > this.ka_;
+    // the chord anchor -> pending (from the clock for a late point), then pending -> p, which
+    // decides the pending point's tangent (eq. 9); all computed first, committed once accepted
     const qp = this.qpl_;
     let s = this.pendingChord(late, qp);
     if (s !== Status.ok) return s;
-    // the chord pending -> p decides the pending point's tangent (eq. 9)
     s = this.interval(this.pp_, (late ? this.clock_ : this.ka_) + qp.h, this.pendingDataTime_, p, time, this.iv_);
     if (s !== Status.ok) return s;
     const q = makeQuotient(sub(p, this.pp_, this.d_), this.iv_.h, this.q_);
     if (!allFinite(q.q, this.N)) return Status.badParameter;
-    ++this.pushed_;
-    this.lastDataTime_ = time;
-    if (!q.present) return Status.ok; // repeated pending point under the power rule: skipped
-    if (late) {
-      this.commitTail(this.clock_);
-      copyQuotient(qp, this.qp_);
-      if (!this.qp_.present) { // the clock stands on the pending point itself
-        this.setPending(p, time, q);
-        return Status.ok;
-      }
+    if (!q.present) { // repeated pending point under the power rule: skipped
+      ++this.pushed_;
+      this.lastDataTime_ = time;
+      return Status.ok;
     }
-    this.finalizePending(catmullRomTangent(this.qp_, q, this.scale(), this.m1_));
+    const seg = this.seg_, mp = this.m1_;
+    if (qp.present) {
+      catmullRomTangent(qp, q, this.scale(), mp);
+      s = this.candidate(late, qp.h, this.pp_, mp, seg);
+      if (s !== Status.ok) return s;
+    }
+    if (!this.roomFor(pieces + (qp.present ? 1 : 0), this.count_)) return Status.historyFull;
+    this.accept(late, time);
+    copyQuotient(qp, this.qp_);
+    if (qp.present) this.finalizePending(seg, mp); // else the clock stands on the pending point itself
     this.setPending(p, time, q);
     return Status.ok;
   }
-  // The chord anchor -> pending point, into `out`: as it stands, or for a late point re-measured
-  // from the clock (docs/streaming.md). Changes no state.
-  private pendingChord(late: boolean, out: ChordQuotient): Status {
+  // The chord anchor -> pending point, into `qp`: as it stands, or for a late point re-measured
+  // from the clock (docs/streaming.md). Changes nothing.
+  private pendingChord(late: boolean, qp: ChordQuotient): Status {
     if (!late) {
-      copyQuotient(this.qp_, out);
+      copyQuotient(this.qp_, qp);
       return Status.ok;
     }
-    const from = this.startPoint(true, this.p0_);
+    const from = this.tailAt(this.clock_, this.kt_).position;
     const s = this.interval(from, this.clock_, this.anchorDataTime_, this.pp_, this.pendingDataTime_, this.iv_);
     if (s !== Status.ok) return s;
-    makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, out);
-    return allFinite(out.q, this.N) ? Status.ok : Status.badParameter;
+    makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, qp);
+    return allFinite(qp.q, this.N) ? Status.ok : Status.badParameter;
   }
-  // The segment anchor -> pending point is final, with end tangent mp; the pending point is the anchor.
-  private finalizePending(mp: Point): void {
-    this.append(this.ka_, this.qp_.h, this.pa_, this.pp_, this.ma_, mp);
-    this.ka_ += this.qp_.h;
+  // The segment anchor -> pending point (seg, end tangent mp) is final; the pending point is the anchor.
+  private finalizePending(seg: HermiteSegment, mp: Point): void {
+    this.append(seg);
+    this.ka_ = seg.t0 + this.qp_.h;
     this.lastH_ = this.qp_.h;
     this.pa_.set(this.pp_);
     this.ma_.set(mp);
+    this.maKnown_ = true;
     this.anchorDataTime_ = this.pendingDataTime_;
     ++this.countPoints_;
   }
@@ -548,19 +639,39 @@ export class Stream {
     const h = this.iv_.h;
     const q = makeQuotient(sub(p, k.position, this.d_), h, this.q_);
     if (!allFinite(q.q, N) || !allFinite(m, N)) return Status.badParameter;
-    // accepted: truncate the history at `at`
-    if (at > this.ka_ || this.count_ === 0) {
-      if (at > this.ka_) this.commitTail(at);
-    } else {
+    // the plan: keep the history up to `at` (the current segment cut there), then the new segment
+    const inTail = at > this.ka_ || this.count_ === 0;
+    let keep = this.count_;
+    const cut = this.cut_;
+    let hasCut = false;
+    if (!inTail) {
       const i = this.find(at);
       const cur = this.ringAt(i);
+      keep = i; // `at` is the start of that segment: drop it
       if (cur.t0 < at && !cur.skipped()) {
         const a = cur.kinematicsAt(0, this.k0_);
-        cur.set(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
-        this.count_ = cur.skipped() ? i : i + 1; // a piece too short to carry a tangent is dropped
-      } else {
-        this.count_ = i; // `at` is the start of that segment: drop it
+        cut.set(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
+        hasCut = !cut.skipped(); // a piece too short to carry a tangent is dropped
+        if (hasCut && !wellFormed(cut)) return Status.badParameter;
+        keep = hasCut ? i + 1 : i;
       }
+    }
+    const tps = this.opt_.rule === 'threePoint';
+    const seg = this.seg_;
+    const m1 = threePointTangent(q, this.scale(), this.m1_);
+    if (tps && q.present) {
+      seg.set(at, h, k.position, p, m, m1);
+      if (!wellFormed(seg) || !tailOk(m1, this.horizonAfter(h), N)) return Status.badParameter;
+    } else if (!tailOk(m, this.horizon(), N)) {
+      return Status.badParameter;
+    }
+    const pieces = at > this.ka_ ? this.tailPieces(at) : 0;
+    if (!this.roomFor(pieces + (tps && q.present ? 1 : 0), keep)) return Status.historyFull;
+    // accepted
+    if (at > this.ka_) this.commitTail(at);
+    if (!inTail) {
+      this.count_ = keep;
+      if (hasCut) this.ringAt(keep - 1).copyFrom(cut);
     }
     this.ka_ = at;
     this.pa_.set(k.position);
@@ -571,9 +682,8 @@ export class Stream {
     ++this.pushed_;
     this.lastDataTime_ = this.timed() ? time : this.lastDataTime_;
     if (!q.present) return Status.ok;
-    if (this.opt_.rule === 'threePoint') {
-      const m1 = threePointTangent(q, this.scale(), this.m1_);
-      this.append(this.ka_, h, this.pa_, p, this.ma_, m1);
+    if (tps) {
+      this.append(seg);
       this.ka_ += h;
       this.pa_.set(p);
       this.ma_.set(m1);
@@ -601,10 +711,12 @@ export class Stream {
       case Status.notReady: return 'the stream has no point yet';
       case Status.outOfDomain:
         return `at = ${at} must lie in the current segment, from the clock ${this.clock()} on (docs/streaming.md)`;
+      case Status.historyFull:
+        return `the stream holds history = ${this.opt_.history} segments the clock has not passed yet; sample further first, or raise history`;
       case Status.badParameter:
         if (this.timed() && time === undefined) return `a timestamped stream needs ${timeName}`;
         if (!this.timed() && time !== undefined) return `${timeName} given, but the stream assigns its own knots (knots = '${this.opt_.knots}')`;
-        return 'the knot interval to p overflows or underflows; scale the points';
+        return 'the segment to p would overflow or underflow (its knot interval, velocity or acceleration); scale the points or the times';
       default: return s;
     }
   }

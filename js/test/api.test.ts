@@ -3,10 +3,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  CatmullRomSpline, InvalidInput, Parameterization, Spline, Status, ThreePointSpline, catmullRomAt,
-  catmullRomRecursiveAt, threePointAt, threePointRecursiveAt, version,
+  CatmullRomSpline, InvalidInput, Parameterization, Spline, Status, Stream, ThreePointSpline, catmullRomAt,
+  catmullRomRecursiveAt, makeKinematics, threePointAt, threePointRecursiveAt, version,
 } from '../src/index.js';
-import { distInf, randomPoint, rng, seed, count } from './helpers.js';
+import { distInf, maxAbsOf, randomPoint, rng, seed, count } from './helpers.js';
 
 const pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]];
 function thrown(f: () => unknown): InvalidInput {
@@ -36,6 +36,33 @@ describe('input forms', () => {
   });
   it('no option means alpha = 1, as the C++ default', () => {
     expect(Array.from(new ThreePointSpline(pts).segments[1]!.c)).toEqual(Array.from(new ThreePointSpline(pts, { alpha: 1 }).segments[1]!.c));
+  });
+  // The default parameterisation is each rule's classic one: TPS alpha = 1, CR alpha = 0.5 (eq. 3).
+  it('the defaults are classic(): TPS alpha = 1, CR alpha = 0.5, for curves and streams', () => {
+    const square = [[0, 0], [2, 0], [2, 1], [0, 3], [-1, 1]];
+    const c = new Spline(square, 'catmullRom').build();
+    const d = new Spline(square, 'catmullRom', Parameterization.uniform(0.5)).build();
+    const e = new CatmullRomSpline(square), f = new Spline(square, 'catmullRom', Parameterization.classic()).build();
+    for (let t = 0; t <= 4; t += 0.25) {
+      expect(Array.from(c.evaluate(t))).toEqual(Array.from(d.evaluate(t)));
+      expect(Array.from(e.evaluate(t))).toEqual(Array.from(d.evaluate(t)));
+      expect(Array.from(f.evaluate(t))).toEqual(Array.from(d.evaluate(t)));
+    }
+    const g = new Spline(square).build(), h = new ThreePointSpline(square, { alpha: 1 });
+    for (let t = 0; t <= 4; t += 0.25) expect(Array.from(g.evaluate(t))).toEqual(Array.from(h.evaluate(t)));
+    const k = makeKinematics(2);
+    const s = new Stream({ rule: 'catmullRom' });
+    for (const p of square) s.push(p);
+    expect(s.settings().alpha).toBeUndefined();
+    expect(s.peek(1.5, k)).toBe(Status.ok);
+    expect(distInf(k.position, d.evaluate(1.5))).toBeLessThanOrEqual(1e-15);
+    const st = new Stream({ rule: 'threePoint' });
+    for (const p of square) st.push(p);
+    expect(st.peek(1.5, k)).toBe(Status.ok);
+    expect(distInf(k.position, h.evaluate(1.5))).toBeLessThanOrEqual(1e-15);
+    // an empty value list is classic() for uniform knots only
+    expect(thrown(() => new Spline(square, 'threePoint', { rule: 'power', values: [], perSegment: false }).build()).code).toBe(Status.sizeMismatch);
+    expect(thrown(() => new Spline(square, 'threePoint', Parameterization.uniform([])).build()).code).toBe(Status.sizeMismatch);
   });
 });
 
@@ -119,7 +146,31 @@ describe('one-shot functions (oneshot.hpp)', () => {
   });
 });
 
+// One-shot forms keep their accuracy at extreme scales (the curve is scale-covariant).
+describe('one-shot functions at extreme scales', () => {
+  const unit = [[0, 0], [1, 0], [1, 1], [0, 1]];
+  it.each([1e-160, 1e-300, 1.0, 1e155])('scale %s', (lambda) => {
+    for (const beta of [0.5, 1.0]) {
+      const p = unit.map((x) => x.map((v) => lambda * v));
+      const cr = new CatmullRomSpline(p, { beta }), tps = new ThreePointSpline(p, { beta });
+      for (const w of [0.25, 0.5, 0.75]) {
+        const a = catmullRomRecursiveAt(p[0]!, p[1]!, p[2]!, p[3]!, w, beta);
+        const b = threePointRecursiveAt(p[0]!, p[1]!, p[2]!, w, beta);
+        const ca = cr.segments[1]!.positionAt(w), tb = tps.segments[1]!.positionAt(w);
+        expect(maxAbsOf(a.map((x, i) => (x - ca[i]!) / lambda)), `${lambda} ${beta}`).toBeLessThanOrEqual(1e-13);
+        expect(maxAbsOf(b.map((x, i) => (x - tb[i]!) / lambda)), `${lambda} ${beta}`).toBeLessThanOrEqual(1e-13);
+      }
+    }
+  });
+});
+
 describe('package', () => {
+  it('has the statuses of include/threepoint/status.hpp, in its order', () => {
+    const hpp = readFileSync(new URL('../../include/threepoint/status.hpp', import.meta.url), 'utf8');
+    const names = [...hpp.matchAll(/case status::(\w+): return "(\w+)";/g)].map((m) => m[2]);
+    expect(names).toContain('history_full');
+    expect(Object.values(Status)).toEqual(names);
+  });
   it('has the version of include/threepoint/version.hpp', () => {
     const hpp = readFileSync(new URL('../../include/threepoint/version.hpp', import.meta.url), 'utf8');
     expect(hpp).toContain(`#define THREEPOINT_VERSION_STRING "${version}"`);

@@ -6,7 +6,7 @@ import {
   CatmullRomSpline, InvalidInput, Status, Stream, ThreePointSpline, dot, makeKinematics,
   type StreamOptions,
 } from '../src/index.js';
-import { count, distInf, fcParams, point, points, randomPoint, rng, seed, segScale } from './helpers.js';
+import { count, distInf, fcParams, maxAbsOf, point, points, randomPoint, rng, seed, segScale } from './helpers.js';
 
 interface Method { rule: 'threePoint' | 'catmullRom'; knots: 'uniform' | 'power' | 'times'; value: number; name: string }
 const methods: Method[] = [
@@ -48,6 +48,10 @@ interface Snapshot { pushed: number; segments: number; ready: number; newest: nu
 function snap(s: Stream): Snapshot {
   const coeffs: number[] = [];
   for (let i = 0; i < s.segments(); ++i) coeffs.push(...s.segment(i).c, s.segment(i).t0, s.segment(i).h);
+  // the tail past the ready end shows the anchor's tangent and the horizon
+  const k = makeKinematics(3);
+  for (const dt of [0.0, 0.1, 1.0, 10.0])
+    if (s.peek(s.readyUntil() + dt, k) === Status.ok) coeffs.push(...k.position, ...k.velocity, ...k.acceleration);
   return { pushed: s.pushed(), segments: s.segments(), ready: s.readyUntil(), newest: s.newestKnot(), clock: s.clock(), coeffs };
 }
 
@@ -190,18 +194,21 @@ describe.each(methods)('stream: $name', (m) => {
     expectC1(s, 'after rejoin');
   });
 
-  // Valid and invalid calls at random: no NaN, bounded output, rejected calls change nothing.
-  it('a rejected call leaves the state exactly as it was (fuzz)', () => {
+  // Valid and invalid calls at random: no NaN, bounded output, rejected calls change nothing; on
+  // the unit scale, near underflow and near overflow, with points of 7e307 among them.
+  it.each([1.0, 1e-150, 1e150])('a rejected call leaves the state exactly as it was (fuzz, scale %s)', (scaleIn) => {
     const u = rng(seed + 12);
     let rejected = 0, accepted = 0;
-    const s = new Stream(optionsOf(m));
-    let dataT = 0, maxIn = 1;
+    // the parameter-driven clock on the data's scale (docs/streaming.md): knots |D|^beta f ~ 1
+    const s = new Stream(optionsOf(m, m.knots === 'power' ? { timeScale: Math.pow(scaleIn, -m.value) } : {}));
+    let dataT = 0, maxIn = scaleIn;
     const k = makeKinematics(3), out = new Float64Array(3);
     const steps = 50 * count;
     for (let i = 0; i < steps; ++i) {
       const r = u();
-      const p = randomPoint(u, 3);
-      maxIn = Math.max(maxIn, ...p.map(Math.abs));
+      const p = randomPoint(u, 3).map((x) => scaleIn * x);
+      if (u() < 0.03) p[Math.floor(u() * 3)] = 7e307; // near overflow
+      maxIn = Math.max(maxIn, maxAbsOf(p));
       if (u() < 0.1) p[Math.floor(u() * 3)] = NaN;
       let t = dataT + (u() < 0.15 ? -0.5 : 0.1 + u());
       if (u() < 0.05) t = NaN;
@@ -221,7 +228,7 @@ describe.each(methods)('stream: $name', (m) => {
         if (st === Status.ok) {
           expect(s.peek(at, k)).toBe(Status.ok);
           const finite = [k.position, k.velocity, k.acceleration].every((v) => v.every(Number.isFinite));
-          expect(finite && k.position.every((x) => Math.abs(x) <= 50 * maxIn), `output at ${at}`).toBe(true);
+          expect(finite && maxAbsOf(k.position) <= 50 * maxIn, `output at ${at}: ${Array.from(k.position)} (max in ${maxIn})`).toBe(true);
         }
       } else {
         const at = s.clock() + (u() - 0.2) * 0.5;
@@ -302,7 +309,64 @@ describe('stream: bad input', () => {
     expect(() => new Stream({ start: { kind: 'tangent', tangent: [1] } })).toThrow(/start\.tangent/);
     expect(() => new Stream({ end: { kind: 'tangent', tangent: [1, Infinity] } })).toThrow(/end tangent/);
     expect(() => new Stream({ rule: 'bezier' as never })).toThrow(/rule/);
+    // a start tangent whose tail over the horizon would overflow
+    expect(() => new Stream({ horizon: 10, start: { kind: 'tangent', tangent: [1e308, 0] } })).toThrow(/start tangent too large/);
+    expect(() => new Stream({ horizon: 1e-10, start: { kind: 'tangent', tangent: [0, 1e300] } })).toThrow(/start tangent too large/);
+    expect(() => new Stream({ start: { kind: 'tangent', tangent: [1e300, 0] } })).not.toThrow();
     try { new Stream({ knots: 'power', beta: -1 }); } catch (e) { expect((e as InvalidInput).code).toBe(Status.badParameter); }
+  });
+});
+
+describe('stream: limits', () => {
+  // A point whose segment would overflow is refused (no inf or NaN gets out), the state unchanged.
+  it('refuses a point whose segment or tail would overflow', () => {
+    const s = new Stream({ dim: 3 });
+    expect(s.push([0, 0, 0])).toBe(Status.ok);
+    const before = snap(s);
+    expect(s.push([7e307, 0, 0])).toBe(Status.badParameter);
+    expect(s.pushed()).toBe(1);
+    expect(snap(s)).toEqual(before);
+    expect(s.push([1, 0, 0])).toBe(Status.ok);
+    const k = makeKinematics(3);
+    for (let t = 0; t <= 3; t += 0.25) {
+      expect(s.peek(t, k)).toBe(Status.ok);
+      expect([k.position, k.velocity, k.acceleration].every((v) => v.every(Number.isFinite)), `t=${t}`).toBe(true);
+    }
+    const st = new Stream({ dim: 3, knots: 'times' });
+    expect(st.push([0, 0, 0], 0.0)).toBe(Status.ok);
+    expect(st.push([1, 0, 0], 1e-200), 'acceleration 1e400 in the tail').toBe(Status.badParameter);
+    expect(() => st.pushOrThrow([1, 0, 0], 1e-200)).toThrow(/would overflow/);
+  });
+
+  // Nothing accepted is lost: a push that would drop a segment the clock has not passed is refused.
+  it('refuses a push that would drop a segment the clock has not passed (history_full)', () => {
+    const s = new Stream({ dim: 3, history: 8 });
+    let accepted = 0;
+    for (let i = 0; i < 12; ++i) if (s.push([i, 0, 0]) === Status.ok) ++accepted;
+    expect(accepted).toBe(9); // 8 segments
+    const k = makeKinematics(3);
+    expect(s.peek(0.5, k), 'the first segment is still there').toBe(Status.ok);
+    const before = snap(s);
+    expect(s.push([9, 0, 0])).toBe(Status.historyFull);
+    expect(snap(s)).toEqual(before);
+    let e: InvalidInput | undefined;
+    try { s.pushOrThrow([9, 0, 0]); } catch (x) { e = x as InvalidInput; }
+    expect(e?.code).toBe(Status.historyFull);
+    expect(e?.message).toMatch(/history = 8 segments the clock has not passed/);
+    expect(s.sample(3.5, k)).toBe(Status.ok); // the clock passes three segments
+    for (let i = 9; i < 12; ++i) expect(s.push([i, 0, 0])).toBe(Status.ok);
+    expect(s.push([12, 0, 0])).toBe(Status.historyFull);
+  });
+
+  it.each(methods)('reset() gives a fresh stream: $name', (m) => {
+    const o = optionsOf(m, { start: { kind: 'tangent', tangent: [1, 0, 0] } });
+    const used = new Stream(o), fresh = new Stream(o);
+    for (let i = 0; i < 5; ++i) push(used, [100 * i, 3 * i, 0], 10 * i);
+    used.sample(25, makeKinematics(3));
+    used.reset();
+    expect(snap(used)).toEqual(snap(fresh));
+    for (const s of [used, fresh]) expect(push(s, [0, 0, 0], 0)).toBe(Status.ok);
+    expect(snap(used)).toEqual(snap(fresh));
   });
 });
 

@@ -105,7 +105,8 @@ function checkCase(c: Case, rtol: number, flat: boolean): void {
     for (let q = 0; q < 3; ++q) {
       const err = distInf(got[q]!, vec(want[q]!));
       let ok = err <= rtol * tol[q]! + DBL_MIN;
-      if (!ok && q === 2 && s.d2_left !== undefined) {
+      // computed power-rule knots may put t on the other side of a knot; uniform and timed knots are exact
+      if (!ok && q === 2 && s.d2_left !== undefined && c.knots === 'power') {
         // at an interior knot the second derivative is two-valued (C1, not C2): the side the
         // computed knot put t on may be the other one; judge it by that segment's tolerance
         let otherTol = segTol[seg]![2]!;
