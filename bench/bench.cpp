@@ -95,21 +95,26 @@ int paper_percent(method m) {  // Table 1, relative to centripetal CR
 template <class T, int N>
 double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) {
   const T step = T(1) / static_cast<T>(per), ab = T(0.5);
-  point<T, N> acc{};
-  for (std::size_t r = 1; r + 2 < pts.size(); ++r) {
-    for (std::size_t i = 0; i < per; ++i) {
-      const T u = static_cast<T>(i) * step;
-      point<T, N> f;
-      switch (m) {
-        case method::uniform_cr: f = catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab); break;
-        case method::uniform_tps: f = three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab); break;
-        case method::centripetal_cr: f = catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab); break;
-        case method::recursive_tps: f = three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab); break;
-      }
-      acc = acc + f;
+  auto eval = [&](std::size_t r, T u) {
+    switch (m) {
+      case method::uniform_cr: return catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
+      case method::uniform_tps: return three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
+      case method::centripetal_cr: return catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
+      case method::recursive_tps: break;
     }
+    return three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
+  };
+  // two accumulators, so that the sum's latency hides less of the evaluation's cost
+  point<T, N> acc0{}, acc1{};
+  for (std::size_t r = 1; r + 2 < pts.size(); ++r) {
+    std::size_t i = 0;
+    for (; i + 2 <= per; i += 2) {
+      acc0 = acc0 + eval(r, static_cast<T>(i) * step);
+      acc1 = acc1 + eval(r, static_cast<T>(i + 1) * step);
+    }
+    if (i < per) acc0 = acc0 + eval(r, static_cast<T>(i) * step);
   }
-  return static_cast<double>(acc[0]);
+  return static_cast<double>((acc0 + acc1)[0]);
 }
 
 template <class T, int N>

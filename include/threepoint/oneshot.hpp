@@ -43,10 +43,15 @@ T knot_length(const point<T, N>& d, T beta) noexcept {
 }  // namespace detail
 
 // Uniform TPS, eq. (2): alpha u (u-1)^2 D_{r,r-1} + alpha u^2 (u-1) D_{r+1,r} + u^2 (3-2u) D_{r+1,r} + P_r.
+// Written as eq. (2) groups it: alpha a(u) D_{r,r-1} + b(u) D_{r+1,r} (ERRATA A6), two difference
+// vectors where CR needs three; "the same difference vector in the second and the third term".
 template <class T, int N>
 point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, T u, T alpha) noexcept {
-  const point<T, N> d = p1 - p0;
-  return detail::hermite_point(p0, d, alpha * (p0 - pm), alpha * d, u);
+  const T omu = T(1) - u;
+  const T a = alpha * u * omu * omu, b = u * u * ((alpha - T(2)) * u + (T(3) - alpha));
+  point<T, N> f{};
+  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + a * (p0.v[i] - pm.v[i]) + b * (p1.v[i] - p0.v[i]);
+  return f;
 }
 
 // Recursive TPS (sect. 3, appendix 7.2.1 with ERRATA A3): the start tangent D_{r,r-1} / s_{r-1}
@@ -66,7 +71,12 @@ point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T, N>& p
     const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta);
     k = s0 > 0 ? s1 / s0 : T(0);
   }
-  return detail::hermite_point(p0, d, k * d0, d, w);
+  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
+  const T omw = T(1) - w;
+  const T a = k * w * omw * omw, b = w * w * (T(2) - w);
+  point<T, N> f{};
+  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + a * d0.v[i] + b * d.v[i];
+  return f;
 }
 
 // Uniform CR, eq. (3): alpha u (u-1)^2 D_{r+1,r-1} + alpha u^2 (u-1) D_{r+2,r} + u^2 (3-2u) D_{r+1,r} + P_r.
