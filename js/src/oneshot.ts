@@ -56,13 +56,13 @@ function dimOf(out: Point, p0: PointLike): number {
 // Uniform TPS, eq. (2): alpha u (u-1)^2 D_{r,r-1} + alpha u^2 (u-1) D_{r+1,r} + u^2 (3-2u) D_{r+1,r} + P_r.
 export function threePointAt(pm: PointLike, p0: PointLike, p1: PointLike, u: number, alpha: number,
   out: Point = new Float64Array(p0.length)): Point {
-  const N = dimOf(out, p0), s = scratch(N);
-  for (let i = 0; i < N; ++i) {
-    s.d[i] = p1[i]! - p0[i]!;
-    s.a[i] = alpha * (p0[i]! - pm[i]!);
-    s.b[i] = alpha * s.d[i]!;
-  }
-  return hermitePoint(p0, s.d, s.a, s.b, u, out);
+  // Written as eq. (2) groups it: alpha a(u) D_{r,r-1} + b(u) D_{r+1,r} (ERRATA A6), two difference
+  // vectors where CR needs three; "the same difference vector in the second and the third term".
+  const N = dimOf(out, p0);
+  const omu = 1 - u;
+  const a = alpha * u * omu * omu, b = u * u * ((alpha - 2) * u + (3 - alpha));
+  for (let i = 0; i < N; ++i) out[i] = p0[i]! + a * (p0[i]! - pm[i]!) + b * (p1[i]! - p0[i]!);
+  return out;
 }
 
 // Recursive TPS (sect. 3, appendix 7.2.1 with ERRATA A3): the start tangent D_{r,r-1} / s_{r-1}
@@ -84,8 +84,11 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv);
     k = s0 > 0 ? s1 / s0 : 0;
   }
-  for (let i = 0; i < N; ++i) s.a[i] = k * s.d0[i]!;
-  return hermitePoint(p0, s.d, s.a, s.d, w, out);
+  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
+  const omw = 1 - w;
+  const a = k * w * omw * omw, b = w * w * (2 - w);
+  for (let i = 0; i < N; ++i) out[i] = p0[i]! + a * s.d0[i]! + b * s.d[i]!;
+  return out;
 }
 
 // Uniform CR, eq. (3): alpha u (u-1)^2 D_{r+1,r-1} + alpha u^2 (u-1) D_{r+2,r} + u^2 (3-2u) D_{r+1,r} + P_r.
