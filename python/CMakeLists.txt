@@ -15,8 +15,16 @@ nanobind_add_module(_core NB_STATIC NOMINSIZE
   src/stream.cpp)
 target_link_libraries(_core PRIVATE threepoint::threepoint)
 target_compile_features(_core PRIVATE cxx_std_17)
+# `pip install .` builds on the machine that runs it, so by default for that machine's CPU (AVX and
+# FMA in the sampler); pass -Ccmake.define.THREEPOINT_PYTHON_NATIVE=OFF to build a portable wheel.
+option(THREEPOINT_PYTHON_NATIVE "Build the Python extension for this machine's CPU (-march=native)" ON)
 if(NOT MSVC)
-  target_compile_options(_core PRIVATE -O2)
+  target_compile_options(_core PRIVATE -O3)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native THREEPOINT_PY_MARCH_NATIVE)
+  if(THREEPOINT_PYTHON_NATIVE AND THREEPOINT_PY_MARCH_NATIVE)
+    target_compile_options(_core PRIVATE -march=native)
+  endif()
 endif()
 
 install(TARGETS _core LIBRARY DESTINATION threepoint)

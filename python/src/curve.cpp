@@ -197,6 +197,33 @@ class py_curve {
     }, c_);
   }
 
+  // curve::sample into the caller's array (C-contiguous, writeable, the curve's dtype, shape
+  // (n_seg * per_segment + 1, dim)): no allocation, so repeated sampling runs at memory speed.
+  void sample_into(std::int64_t per_segment, int derivative, nb::ndarray<nb::device::cpu> out) const {
+    check_derivative(derivative);
+    if (per_segment < 1)
+      throw nb::value_error(("per_segment: must be at least 1, got " + std::to_string(per_segment)).c_str());
+    std::visit([&](const auto& c) {
+      using C = std::decay_t<decltype(c)>;
+      using T = typename C::scalar;
+      constexpr int N = C::dim;
+      const std::size_t per = static_cast<std::size_t>(per_segment), rows = c.sample_count(per);
+      if (out.dtype() != nb::dtype<T>())
+        throw nb::type_error(sizeof(T) == 8 ? "out: must be a float64 array (the curve is float64)"
+                                            : "out: must be a float32 array (the curve is float32)");
+      if (out.ndim() != 2 || out.shape(0) != rows || out.shape(1) != std::size_t(N))
+        throw nb::value_error(("out: must have shape (" + std::to_string(rows) + ", " + std::to_string(N) + ")").c_str());
+      if (out.stride(1) != 1 || out.stride(0) != std::int64_t(N))
+        throw nb::value_error("out: must be C-contiguous");
+      tp::status s;
+      {
+        nb::gil_scoped_release nogil;
+        s = c.sample(per, static_cast<T*>(out.data()), rows * N, derivative);
+      }
+      if (s != tp::status::ok) fail_status(s, "sample: the curve could not be sampled");
+    }, c_);
+  }
+
   // Per segment: the exact maximum distance from the chord line and the w where it is attained.
   nb::tuple max_chord_deviation() const {
     return std::visit([](const auto& c) {
@@ -280,6 +307,7 @@ void bind_curve(nb::module_& m) {
       .def("kinematics", &py_curve::kinematics, nb::arg("t"), nb::arg("outside") = "raise")
       .def("locate", &py_curve::locate, nb::arg("t"))
       .def("sample", &py_curve::sample, nb::arg("per_segment"), nb::arg("derivative") = 0, nb::arg("with_t") = false)
+      .def("sample_into", &py_curve::sample_into, nb::arg("per_segment"), nb::arg("derivative"), nb::arg("out"))
       .def("max_chord_deviation", &py_curve::max_chord_deviation)
       .def("chord_distance", &py_curve::chord_distance, nb::arg("t"), nb::arg("outside") = "raise")
       .def("loop_free", &py_curve::loop_free);

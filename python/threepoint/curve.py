@@ -145,20 +145,33 @@ class Curve:
         return seg.reshape(ta.shape), w.reshape(ta.shape)
 
     @overload
-    def sample(self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[False] = ...) -> np.ndarray: ...
+    def sample(
+        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[False] = ..., out: Any = ...
+    ) -> np.ndarray: ...
     @overload
     def sample(
         self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[True]
     ) -> tuple[np.ndarray, np.ndarray]: ...
 
-    def sample(self, per_segment: int = 100, *, derivative: int = 0, return_t: bool = False):
+    def sample(self, per_segment: int = 100, *, derivative: int = 0, return_t: bool = False, out: Any = None):
         """``per_segment`` points per segment at w = i / per_segment, then the end point: shape
         (segment_count * per_segment + 1, dim), one C++ call (the paper's Table 1 workload).
         With ``return_t=True`` returns ``(t, points)``, t being the parameter of each row.
+        With ``out=`` (a C-contiguous, writeable array of that shape and the curve's dtype) the
+        points are written there and ``out`` is returned: no allocation, for repeated sampling.
         """
         n = _args.as_index(per_segment, "per_segment")
         d = _args.as_index(derivative, "derivative")
-        return self._c.sample(n, d, bool(return_t))
+        if out is None:
+            return self._c.sample(n, d, bool(return_t))
+        if not isinstance(out, np.ndarray):
+            raise TypeError(f"out: must be a numpy array, got {type(out).__name__}")
+        if return_t:
+            raise ValueError("out: cannot be combined with return_t=True")
+        if not out.flags.writeable:
+            raise ValueError("out: must be writeable")
+        self._c.sample_into(n, d, out)
+        return out
 
     # ---- bounds ------------------------------------------------------------------------------
     @overload

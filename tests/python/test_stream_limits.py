@@ -35,3 +35,23 @@ def test_catmull_rom_defaults_to_the_classic_alpha():
     ref = tp.CatmullRomSpline(pts, alpha=0.5)
     t = np.linspace(0, 3, 31)
     np.testing.assert_array_equal(c(t), ref(t))
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_sample_into_a_callers_array(dtype):
+    pts = np.array([[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]], dtype=dtype)
+    c = tp.ThreePointSpline(pts, beta=0.5)
+    want = c.sample(10, derivative=1)
+    out = np.full_like(want, np.nan)
+    assert c.sample(10, derivative=1, out=out) is out
+    np.testing.assert_array_equal(out, want)
+    with pytest.raises(ValueError, match=r"out: must have shape \(41, 2\)"):
+        c.sample(10, out=np.empty((40, 2), dtype=dtype))
+    with pytest.raises(TypeError, match="out: must be a float"):
+        c.sample(10, out=np.empty((41, 2), dtype=np.float16))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        c.sample(10, out=np.empty((2, 41), dtype=dtype).T)
+    ro = np.empty((41, 2), dtype=dtype)
+    ro.flags.writeable = False
+    with pytest.raises(ValueError, match="writeable"):
+        c.sample(10, out=ro)
