@@ -140,10 +140,30 @@ export class Curve {
           k[j] = (2 * c[2 * N + j]! * ih) * ih; k[N + j] = (6 * c[3 * N + j]! * ih) * ih; k[2 * N + j] = 0; k[3 * N + j] = 0;
         }
       }
-      for (let i = 0; i < perSegment; ++i) {
-        const w = i * step;
-        const o = offset + i * N;
-        for (let j = 0; j < N; ++j) out[o + j] = k[j]! + w * (k[N + j]! + w * (k[2 * N + j]! + w * k[3 * N + j]!));
+      // the same Horner sums; for two and three coordinates with the coefficients in locals, which
+      // V8 keeps in registers (the generic loop reloads them from the array for every point)
+      if (N === 2) {
+        const a0 = k[0]!, a1 = k[2]!, a2 = k[4]!, a3 = k[6]!, b0 = k[1]!, b1 = k[3]!, b2 = k[5]!, b3 = k[7]!;
+        for (let i = 0, o = offset; i < perSegment; ++i, o += 2) {
+          const w = i * step;
+          out[o] = a0 + w * (a1 + w * (a2 + w * a3));
+          out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
+        }
+      } else if (N === 3) {
+        const a0 = k[0]!, a1 = k[3]!, a2 = k[6]!, a3 = k[9]!, b0 = k[1]!, b1 = k[4]!, b2 = k[7]!, b3 = k[10]!;
+        const c0 = k[2]!, c1 = k[5]!, c2 = k[8]!, c3 = k[11]!;
+        for (let i = 0, o = offset; i < perSegment; ++i, o += 3) {
+          const w = i * step;
+          out[o] = a0 + w * (a1 + w * (a2 + w * a3));
+          out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
+          out[o + 2] = c0 + w * (c1 + w * (c2 + w * c3));
+        }
+      } else {
+        for (let i = 0; i < perSegment; ++i) {
+          const w = i * step;
+          const o = offset + i * N;
+          for (let j = 0; j < N; ++j) out[o + j] = k[j]! + w * (k[N + j]! + w * (k[2 * N + j]! + w * k[3 * N + j]!));
+        }
       }
     }
     const lastSeg = segs[this.last_]!;
