@@ -287,6 +287,15 @@ void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char
   }
   kinematics<T, N> k{};
   T acc = 0;
+  {  // warm-up on another stream: caches, branch predictors and the timer, as for every row
+    stream<T, N> warm(o);
+    for (std::size_t i = 0; i < n / 10; ++i) {
+      if (knots == knot_rule::times) warm.push(pts[i], static_cast<T>(i));
+      else warm.push(pts[i]);
+      if (warm.segments() > 0) warm.sample(warm.ready_until(), k);
+      acc += static_cast<T>(ticks() & 1);
+    }
+  }
   std::size_t ns = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint64_t a = ticks();

@@ -127,7 +127,7 @@ template <class T>
 nb::object new_array(std::initializer_list<std::size_t> shape, T*& data) {
   std::size_t n = 1;
   for (std::size_t s : shape) n *= s;
-  T* buf = new T[n == 0 ? 1 : n]();
+  T* buf = new T[n == 0 ? 1 : n];  // not zero-filled: every caller writes all of it
   nb::capsule owner(buf, [](void* p) noexcept { delete[] static_cast<T*>(p); });
   data = buf;
   return nb::cast(nb::ndarray<nb::numpy, T>(buf, shape.size(), shape.begin(), owner));
