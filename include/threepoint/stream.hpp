@@ -54,7 +54,11 @@ class stream {
       throw invalid_input(status::not_finite, "threepoint stream: end tangent is not finite");
     if (o.start.kind == end_kind::tangent && !tail_ok(o.start.tangent, horizon()))
       bad("start tangent too large for the horizon (its extrapolation overflows)");
-    ring_.resize(o.history);
+    // storage rounded up to a power of two, so that a ring index is a mask, not a division
+    std::size_t storage = 1;
+    while (storage < o.history) storage *= 2;
+    ring_.resize(storage);
+    mask_ = storage - 1;
   }
 
   const options& settings() const noexcept { return opt_; }
@@ -172,11 +176,11 @@ class stream {
 
  private:
   // ---- the ring of final segments -----------------------------------------------------------
-  const segment_type& ring_at(std::size_t i) const noexcept { return ring_[(head_ + i) % ring_.size()]; }
-  segment_type& ring_at(std::size_t i) noexcept { return ring_[(head_ + i) % ring_.size()]; }
+  const segment_type& ring_at(std::size_t i) const noexcept { return ring_[(head_ + i) & mask_]; }
+  segment_type& ring_at(std::size_t i) noexcept { return ring_[(head_ + i) & mask_]; }
   void append(const segment_type& s) noexcept {
-    if (count_ == ring_.size()) {  // drop the oldest
-      head_ = (head_ + 1) % ring_.size();
+    if (count_ == opt_.history) {  // drop the oldest
+      head_ = (head_ + 1) & mask_;
       --count_;
     }
     ring_at(count_++) = s;
@@ -184,7 +188,7 @@ class stream {
   // Whether k more segments fit when `count` are kept: every segment they would push out of the
   // ring must be behind the clock, so that nothing the output has not reached is lost.
   bool room_for(std::size_t k, std::size_t count) const noexcept {
-    const std::size_t cap = ring_.size();
+    const std::size_t cap = opt_.history;
     if (count + k <= cap) return true;
     if (count == 0) return true;  // only new tail pieces (behind the clock) would go
     if (!has_clock_) return false;
@@ -528,7 +532,7 @@ class stream {
 
   options opt_;
   std::vector<segment_type> ring_;
-  std::size_t head_ = 0, count_ = 0;
+  std::size_t head_ = 0, count_ = 0, mask_ = 0;
   // the anchor: the end of the final curve (knot, point, tangent)
   T ka_ = 0;
   point_type pa_{}, ma_{};

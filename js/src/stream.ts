@@ -103,6 +103,7 @@ export class Stream {
   private readonly N: number;
   private readonly ring_: HermiteSegment[] = [];
   private head_ = 0;
+  private mask_ = 0;
   private count_ = 0;
   // the anchor: the end of the final curve (knot, point, tangent)
   private ka_ = 0;
@@ -158,7 +159,11 @@ export class Stream {
     this.seg_ = new HermiteSegment(N); this.cut_ = new HermiteSegment(N); this.tseg_ = new HermiteSegment(N);
     if (o.start.kind === 'tangent' && !tailOk(o.start.tangent, this.horizon(), N))
       bad('start tangent too large for the horizon (its extrapolation overflows)');
-    for (let i = 0; i < o.history; ++i) this.ring_.push(new HermiteSegment(N));
+    // storage rounded up to a power of two, so that a ring index is a mask, not a division
+    let storage = 1;
+    while (storage < o.history) storage *= 2;
+    for (let i = 0; i < storage; ++i) this.ring_.push(new HermiteSegment(N));
+    this.mask_ = storage - 1;
   }
 
   settings(): StreamSettings { return this.opt_; }
@@ -234,7 +239,7 @@ export class Stream {
   peek(t: number, out: Kinematics): Status {
     if (this.countPoints_ === 0) return Status.notReady;
     if (!Number.isFinite(t)) return Status.notFinite;
-    const count = this.count_, ring = this.ring_, len = ring.length, head = this.head_;
+    const count = this.count_, ring = this.ring_, mask = this.mask_, head = this.head_;
     if (t < (count > 0 ? ring[head]!.t0 : this.ka_)) return Status.outOfDomain; // domainBegin()
     const N = this.N, P = out.position, V = out.velocity, A = out.acceleration;
     if (t > this.ka_ || count === 0) { // tailAt(t)
@@ -264,7 +269,7 @@ export class Stream {
     // find(t): the newest retained segment containing t
     let seg = ring[head]!;
     for (let i = count; i-- > 0;) {
-      const si = ring[(head + i) % len]!;
+      const si = ring[(head + i) & mask]!;
       if (si.h > 0 && si.t0 <= t) {
         seg = si;
         break;
@@ -337,12 +342,12 @@ export class Stream {
 
   // ---- the ring of final segments -----------------------------------------------------------
   private ringAt(i: number): HermiteSegment {
-    return this.ring_[(this.head_ + i) % this.ring_.length]!;
+    return this.ring_[(this.head_ + i) & this.mask_]!;
   }
   // Copies s into the ring (the slots are allocated once; s is a scratch segment).
   private append(s: HermiteSegment): void {
-    if (this.count_ === this.ring_.length) { // drop the oldest
-      this.head_ = (this.head_ + 1) % this.ring_.length;
+    if (this.count_ === this.opt_.history) { // drop the oldest
+      this.head_ = (this.head_ + 1) & this.mask_;
       --this.count_;
     }
     this.ringAt(this.count_++).copyFrom(s);
@@ -350,7 +355,7 @@ export class Stream {
   // Whether k more segments fit when `count` are kept: every segment they would push out of the
   // ring must be behind the clock, so that nothing the output has not reached is lost.
   private roomFor(k: number, count: number): boolean {
-    const cap = this.ring_.length;
+    const cap = this.opt_.history;
     if (count + k <= cap) return true;
     if (count === 0) return true; // only new tail pieces (behind the clock) would go
     if (!this.hasClock_) return false;
