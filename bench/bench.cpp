@@ -440,6 +440,9 @@ int main(int argc, char** argv) {
   table1<double, 3>(s);
   table1<float, 2>(s);
   table1<float, 3>(s);
+  // the stream before the gigabyte buffers of the batch runs, whose release keeps the kernel busy
+  // for a while afterwards (it showed as a p99 of the first stream row measured after them)
+  streaming_all(s);
   std::vector<double> dbuf;
   std::vector<float> fbuf;
   batch<double, 2>(s, dbuf);
@@ -449,7 +452,6 @@ int main(int argc, char** argv) {
   fbuf = {};
   growth(s, dbuf);
   dbuf = {};
-  streaming_all(s);
   if (!s.json.empty()) {
     std::ofstream f(s.json);
     f << "[\n" << g_json.str() << "\n]\n";
