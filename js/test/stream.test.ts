@@ -6,9 +6,9 @@ import {
   CatmullRomSpline, InvalidInput, Status, Stream, ThreePointSpline, dot, makeKinematics,
   type StreamOptions,
 } from '../src/index.js';
-import { count, distInf, fcParams, maxAbsOf, point, points, randomPoint, rng, seed, segScale } from './helpers.js';
+import { build, count, distInf, fcParams, maxAbsOf, point, points, randomPoint, rng, seed, segScale, type Config } from './helpers.js';
 
-interface Method { rule: 'threePoint' | 'catmullRom'; knots: 'uniform' | 'power' | 'times'; value: number; name: string }
+type Method = Config; // the same shape as the batch configurations
 const methods: Method[] = [
   { rule: 'threePoint', knots: 'uniform', value: 1.0, name: 'tps uniform' },
   { rule: 'threePoint', knots: 'uniform', value: 0.7, name: 'tps alpha 0.7' },
@@ -25,10 +25,7 @@ function optionsOf(m: Method, extra: StreamOptions = {}): StreamOptions {
   if (m.knots === 'power') o.beta = m.value;
   return o;
 }
-function batchOf(m: Method, pts: number[][], times: number[]) {
-  const o = m.knots === 'uniform' ? { alpha: m.value } : m.knots === 'power' ? { beta: m.value } : { times };
-  return m.rule === 'threePoint' ? new ThreePointSpline(pts, o) : new CatmullRomSpline(pts, o);
-}
+const batchOf = build; // the batch curve of the same points (helpers.ts)
 const push = (s: Stream, p: ArrayLike<number>, t: number): Status => (s.timed() ? s.push(p, t) : s.push(p));
 const retarget = (s: Stream, p: ArrayLike<number>, at: number, t: number): Status =>
   (s.timed() ? s.retarget(p, at, t) : s.retarget(p, at));
