@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  CatmullRomSpline, InvalidInput, Status, Stream, ThreePointSpline, dot, makeKinematics,
+  InvalidInput, Status, Stream, ThreePointSpline, dot, makeKinematics,
   type StreamOptions,
 } from '../src/index.js';
 import { build, count, distInf, fcParams, maxAbsOf, point, points, randomPoint, rng, seed, segScale, type Config } from './helpers.js';
