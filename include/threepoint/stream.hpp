@@ -360,15 +360,19 @@ class stream {
     if (!room_for((late ? tail_pieces(clock_) : 0) + (q.present ? 1 : 0), count_)) return status::history_full;
     accept(late, time);
     if (!q.present) return status::ok;  // repeated point under the power rule: skipped
+    make_final(seg, q.h, p, m1, time);
+    return status::ok;
+  }
+  // seg (length h, ending at p with tangent m, data time `time`) is final; its end is the anchor.
+  void make_final(const segment_type& seg, T h, const point_type& p, const point_type& m, T time) noexcept {
     append(seg);
-    ka_ = seg.t0 + q.h;
+    ka_ = seg.t0 + h;
+    last_h_ = h;
     pa_ = p;
-    ma_ = m1;
+    ma_ = m;
     ma_known_ = true;
     anchor_data_time_ = time;
-    last_h_ = q.h;
     ++count_points_;
-    return status::ok;
   }
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
@@ -436,14 +440,7 @@ class stream {
   }
   // The segment anchor -> pending point (seg, end tangent mp) is final; the pending point is the anchor.
   void finalize_pending(const segment_type& seg, const point_type& mp) noexcept {
-    append(seg);
-    ka_ = seg.t0 + qp_.h;
-    last_h_ = qp_.h;
-    pa_ = pp_;
-    ma_ = mp;
-    ma_known_ = true;
-    anchor_data_time_ = pending_data_time_;
-    ++count_points_;
+    make_final(seg, qp_.h, pp_, mp, pending_data_time_);
   }
   void set_pending(const point_type& p, T time, const chord_quotient<T, N>& q) noexcept {
     pp_ = p;
@@ -517,16 +514,11 @@ class stream {
     last_data_time_ = timed() ? time : last_data_time_;
     if (!q.present) return status::ok;
     if (tps) {
-      append(seg);
-      ka_ += h;
-      pa_ = p;
-      ma_ = m1;
-      anchor_data_time_ = time;
-      last_h_ = h;
+      make_final(seg, h, p, m1, time);
     } else {
       set_pending(p, time, q);
+      ++count_points_;
     }
-    ++count_points_;
     return status::ok;
   }
 

@@ -528,15 +528,19 @@ export class Stream {
     if (!this.roomFor((late ? this.tailPieces(this.clock_) : 0) + (q.present ? 1 : 0), this.count_)) return Status.historyFull;
     this.accept(late, time);
     if (!q.present) return Status.ok; // repeated point under the power rule: skipped
+    this.makeFinal(seg, q.h, p, m1, time);
+    return Status.ok;
+  }
+  // seg (length h, ending at p with tangent m, data time `time`) is final; its end is the anchor.
+  private makeFinal(seg: HermiteSegment, h: number, p: PointLike, m: PointLike, time: number): void {
     this.append(seg);
-    this.ka_ = seg.t0 + q.h;
+    this.ka_ = seg.t0 + h;
+    this.lastH_ = h;
     this.pa_.set(p);
-    this.ma_.set(m1);
+    this.ma_.set(m);
     this.maKnown_ = true;
     this.anchorDataTime_ = time;
-    this.lastH_ = q.h;
     ++this.countPoints_;
-    return Status.ok;
   }
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
@@ -601,14 +605,7 @@ export class Stream {
   }
   // The segment anchor -> pending point (seg, end tangent mp) is final; the pending point is the anchor.
   private finalizePending(seg: HermiteSegment, mp: Point): void {
-    this.append(seg);
-    this.ka_ = seg.t0 + this.qp_.h;
-    this.lastH_ = this.qp_.h;
-    this.pa_.set(this.pp_);
-    this.ma_.set(mp);
-    this.maKnown_ = true;
-    this.anchorDataTime_ = this.pendingDataTime_;
-    ++this.countPoints_;
+    this.makeFinal(seg, this.qp_.h, this.pp_, mp, this.pendingDataTime_);
   }
   private setPending(p: Point, time: number, q: ChordQuotient): void {
     this.pp_.set(p);
@@ -688,16 +685,11 @@ export class Stream {
     this.lastDataTime_ = this.timed() ? time : this.lastDataTime_;
     if (!q.present) return Status.ok;
     if (tps) {
-      this.append(seg);
-      this.ka_ += h;
-      this.pa_.set(p);
-      this.ma_.set(m1);
-      this.anchorDataTime_ = time;
-      this.lastH_ = h;
+      this.makeFinal(seg, h, p, m1, time);
     } else {
       this.setPending(p, time, q);
+      ++this.countPoints_;
     }
-    ++this.countPoints_;
     return Status.ok;
   }
 
