@@ -34,6 +34,7 @@ struct settings {
   std::size_t per_segment = 100; // and 100 interpolated points per segment
   int repeats = 3;
   std::string json;
+  std::string only;  // one section for development: table1, stream, batch or growth
 };
 
 std::ostringstream g_json;  // the figures, one JSON object per line
@@ -146,28 +147,47 @@ void table1(const settings& s) {
 }
 
 // ---- 2. batch sampling and the streaming-store bandwidth ------------------------------------------
+// The physical limit: the same bytes written with the widest non-temporal store this target has,
+// whole aligned vectors (plain stores for the unaligned ends).
 template <class T>
 double stream_store_seconds(T* out, std::size_t count, int repeats) {
   return best_of(repeats, [&] {
+    T* o = out;
+    const T one = T(1);
 #ifdef THREEPOINT_X86
-    if constexpr (sizeof(T) == 8) {
-      const __m128d z = _mm_set1_pd(1.0);
-      double* o = reinterpret_cast<double*>(out);
-      std::size_t i = 0;
-      while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) & 15)) o[i++] = 1.0;
-      for (; i + 2 <= count; i += 2) _mm_stream_pd(o + i, z);
-      for (; i < count; ++i) o[i] = 1.0;
-    } else {
-      const __m128 z = _mm_set1_ps(1.0f);
-      float* o = reinterpret_cast<float*>(out);
-      std::size_t i = 0;
-      while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) & 15)) o[i++] = 1.0f;
-      for (; i + 4 <= count; i += 4) _mm_stream_ps(o + i, z);
-      for (; i < count; ++i) o[i] = 1.0f;
+#if defined(__AVX512F__)
+    constexpr std::size_t width = 64;
+#elif defined(__AVX__)
+    constexpr std::size_t width = 32;
+#else
+    constexpr std::size_t width = 16;
+#endif
+    constexpr std::size_t lanes = width / sizeof(T);
+    std::size_t i = 0;
+    while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) % width)) o[i++] = one;
+    for (; i + lanes <= count; i += lanes) {
+      if constexpr (sizeof(T) == 8) {
+#if defined(__AVX512F__)
+        _mm512_stream_pd(reinterpret_cast<double*>(o + i), _mm512_set1_pd(1.0));
+#elif defined(__AVX__)
+        _mm256_stream_pd(reinterpret_cast<double*>(o + i), _mm256_set1_pd(1.0));
+#else
+        _mm_stream_pd(reinterpret_cast<double*>(o + i), _mm_set1_pd(1.0));
+#endif
+      } else {
+#if defined(__AVX512F__)
+        _mm512_stream_ps(reinterpret_cast<float*>(o + i), _mm512_set1_ps(1.0f));
+#elif defined(__AVX__)
+        _mm256_stream_ps(reinterpret_cast<float*>(o + i), _mm256_set1_ps(1.0f));
+#else
+        _mm_stream_ps(reinterpret_cast<float*>(o + i), _mm_set1_ps(1.0f));
+#endif
+      }
     }
+    for (; i < count; ++i) o[i] = one;
     _mm_sfence();
 #else
-    std::fill(out, out + count, T(1));
+    std::fill(o, o + count, one);
 #endif
   });
 }
@@ -423,8 +443,10 @@ int main(int argc, char** argv) {
       s.repeats = 1;
     } else if (a == "--json" && i + 1 < argc) {
       s.json = argv[++i];
+    } else if (a == "--only" && i + 1 < argc) {
+      s.only = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE]\n"
+      std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE] [--only table1|stream|batch|growth]\n"
                            "       threepoint_bench --sample-only METHOD PER DIM POINTS.f64 [REPEATS]\n");
       return 2;
     }
@@ -436,21 +458,26 @@ int main(int argc, char** argv) {
          "\",\"quick\":" + (s.quick ? "true" : "false") + ",\"points\":" + std::to_string(s.points) +
          ",\"per_segment\":" + std::to_string(s.per_segment) + ",\"repeats\":" + std::to_string(s.repeats) +
          ",\"stream_pushes\":" + std::to_string(s.quick ? 20000 : 200000) + "}");
-  table1<double, 2>(s);
-  table1<double, 3>(s);
-  table1<float, 2>(s);
-  table1<float, 3>(s);
+  auto run = [&](const char* section) { return s.only.empty() || s.only == section; };
+  if (run("table1")) {
+    table1<double, 2>(s);
+    table1<double, 3>(s);
+    table1<float, 2>(s);
+    table1<float, 3>(s);
+  }
   // the stream before the gigabyte buffers of the batch runs, whose release keeps the kernel busy
   // for a while afterwards (it showed as a p99 of the first stream row measured after them)
-  streaming_all(s);
+  if (run("stream")) streaming_all(s);
   std::vector<double> dbuf;
   std::vector<float> fbuf;
-  batch<double, 2>(s, dbuf);
-  batch<double, 3>(s, dbuf);
-  batch<float, 2>(s, fbuf);
-  batch<float, 3>(s, fbuf);
+  if (run("batch")) {
+    batch<double, 2>(s, dbuf);
+    batch<double, 3>(s, dbuf);
+    batch<float, 2>(s, fbuf);
+    batch<float, 3>(s, fbuf);
+  }
   fbuf = {};
-  growth(s, dbuf);
+  if (run("growth")) growth(s, dbuf);
   dbuf = {};
   if (!s.json.empty()) {
     std::ofstream f(s.json);

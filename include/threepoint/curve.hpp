@@ -6,7 +6,10 @@
 #include <cstdint>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <numeric>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "bounds.hpp"
@@ -21,6 +24,112 @@
 #endif
 
 namespace threepoint {
+namespace detail {
+
+// The widest vector this target has: sample() computes in vectors of this many bytes.
+#if defined(__AVX512F__)
+inline constexpr std::size_t vector_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t vector_bytes = 32;
+#else
+inline constexpr std::size_t vector_bytes = 16;
+#endif
+
+#if defined(__GNUC__) && defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)  // GCC >= 12 and Clang; other compilers take the scalar loop
+#define THREEPOINT_ROW_VECTORS 1
+#endif
+#endif
+
+// Inlined into sample(), these loops make GCC warn about stores into a caller's buffer that
+// sample() has already refused as too small: not a real access, so that warning is off here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
+
+#ifdef THREEPOINT_ROW_VECTORS
+// Row-major points of N values in vectors of `lanes` values. The lane pattern repeats after
+// N / gcd(lanes, N) vectors (N = 3 and 8 lanes: 3 vectors, 8 points); a loop step takes at least
+// four vectors, so that the additions that advance the point index overlap.
+template <class T, int N>
+struct row_vectors {
+  static constexpr int lanes = int(vector_bytes / sizeof(T));
+  static constexpr int period = N / std::gcd(lanes, N);  // vectors
+  static constexpr int vectors = period * (period >= 4 ? 1 : 4 / period);  // per loop step
+  static constexpr int points = vectors * lanes / N;                      // per loop step
+  typedef T vec __attribute__((vector_size(vector_bytes)));
+};
+// Vector v of the row-major pattern: coordinate (q mod N) of point (q / N), q = v lanes + l, taken
+// from the coordinates in lo (0 .. lanes-1) and hi (lanes .. 2 lanes-1; N <= 4 <= 2 lanes).
+template <int N, int L, int v, class vec, int... l>
+inline vec lane_coordinates(const vec& lo, const vec& hi, std::integer_sequence<int, l...>) noexcept {
+  return __builtin_shufflevector(lo, hi, ((v * L + l) % N)...);
+}
+template <int N, int L, int v, class T, class vec, int... l>
+inline vec lane_points(std::integer_sequence<int, l...>) noexcept {
+  return vec{static_cast<T>((v * L + l) / N)...};
+}
+// `steps` loop steps of row_vectors<T, N>::points points from point i0 on.
+template <class T, int N, int... v>
+inline void rows_horner_vectors(const T (&k)[4][N], std::size_t i0, std::size_t steps, T step, T* out,
+                                std::integer_sequence<int, v...>) noexcept {
+  using rv = row_vectors<T, N>;
+  using vec = typename rv::vec;
+  constexpr int L = rv::lanes, P = rv::points;
+  constexpr auto lanes = std::make_integer_sequence<int, L>{};
+  vec lo[4], hi[4];
+  for (int m = 0; m < 4; ++m) {
+    vec a{};
+    for (int j = 0; j < N && j < L; ++j) a[j] = k[m][j];
+    lo[m] = a;
+    if constexpr (N > L) {  // 16-byte vectors of doubles: the coordinates take two
+      vec b{};
+      for (int j = L; j < N; ++j) b[j - L] = k[m][j];
+      hi[m] = b;
+    } else {
+      hi[m] = a;
+    }
+  }
+  const vec c0[] = {lane_coordinates<N, L, v>(lo[0], hi[0], lanes)...},
+            c1[] = {lane_coordinates<N, L, v>(lo[1], hi[1], lanes)...},
+            c2[] = {lane_coordinates<N, L, v>(lo[2], hi[2], lanes)...},
+            c3[] = {lane_coordinates<N, L, v>(lo[3], hi[3], lanes)...};
+  vec idx[] = {(lane_points<N, L, v, T, vec>(lanes) + static_cast<T>(i0))...};  // point index of each lane
+  for (std::size_t p = 0; p < steps; ++p, out += P * N)
+    for (int u = 0; u < rv::vectors; ++u) {
+      const vec w = idx[u] * step;
+      const vec r = c0[u] + w * (c1[u] + w * (c2[u] + w * c3[u]));
+      std::memcpy(out + u * L, &r, sizeof r);
+      idx[u] += static_cast<T>(P);  // whole numbers: exact
+    }
+}
+#endif
+
+// Points i0 .. i0+count-1 of one segment, row-major into out: F(w) = k0 + w (k1 + w (k2 + w k3))
+// at w = i * step (Horner, docs/math.md sect. 1). Each value is computed by the same operations in
+// the vector loop and in the scalar loop, which does the remainder.
+template <class T, int N>
+inline void rows_horner(const T (&k)[4][N], std::size_t i0, std::size_t count, T step, T* out) noexcept {
+  std::size_t i = 0;
+#ifdef THREEPOINT_ROW_VECTORS
+  using rv = row_vectors<T, N>;
+  const std::size_t steps = count / std::size_t(rv::points);
+  if (steps > 0)
+    rows_horner_vectors<T, N>(k, i0, steps, step, out, std::make_integer_sequence<int, rv::vectors>{});
+  i = steps * std::size_t(rv::points);
+#endif
+  for (; i < count; ++i) {
+    const T w = static_cast<T>(i0 + i) * step;
+    for (int j = 0; j < N; ++j) out[i * N + j] = k[0][j] + w * (k[1][j] + w * (k[2][j] + w * k[3][j]));
+  }
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+}  // namespace detail
 
 template <class T, int N>
 class curve {
@@ -172,15 +281,16 @@ class curve {
 
  private:
 
-  // Horner over the samples of one segment; the loop over i has no dependence between
-  // iterations, so the compiler vectorises it.
-  // Outputs at least this large (far beyond the caches) are written with non-temporal stores
-  // through a small tile, which saves the read-for-ownership of every output cache line.
-  static constexpr std::size_t streaming_store_bytes = std::size_t(16) << 20;
+  // Outputs at least this large (beyond a core's L2 cache) are written with non-temporal stores
+  // through a small tile, which saves the read-for-ownership of every output cache line. On the
+  // benchmark machine plain stores beyond L2 ran at 10 GB/s, streaming stores at 24 GB/s from 4 MB on.
+  static constexpr std::size_t streaming_store_bytes = std::size_t(8) << 20;
 
 #if defined(__SSE2__)
   void sample_streaming(std::size_t per_segment, T step, int derivative, T* out) const noexcept {
-    constexpr std::size_t cap = 4096 / sizeof(T), line = 64 / sizeof(T);  // values per tile, per cache line
+    // values per tile, per cache line; the tile is emptied after every segment (or every tile of a
+    // long segment), so that computing and streaming alternate finely and overlap in the core
+    constexpr std::size_t cap = 4096 / sizeof(T), line = 64 / sizeof(T);
     alignas(64) T tile[cap + line];
     std::size_t fill = 0;
     T* dst = out;
@@ -189,20 +299,14 @@ class curve {
     std::size_t head = reinterpret_cast<std::uintptr_t>(out) % sizeof(T) != 0
                            ? std::size_t(-1)  // not even T-aligned: plain stores throughout
                            : ((64 - reinterpret_cast<std::uintptr_t>(out) % 64) % 64) / sizeof(T);
-    for (const segment_type& s : segments_) {
+    for (const segment_type& s : segments_)
       for (std::size_t i0 = 0; i0 < per_segment;) {
-        std::size_t k = per_segment - i0;
-        const std::size_t room = (cap - fill) / N;
-        if (k > room) k = room;
-        if (k == 0) {
-          dst = stream_lines(dst, tile, fill, head);
-          continue;
-        }
+        const std::size_t k = std::min(per_segment - i0, (cap - fill) / N);  // fill < line here
         sample_segment(s, i0, k, step, derivative, tile + fill);
         fill += k * N;
         i0 += k;
+        dst = stream_lines(dst, tile, fill, head);
       }
-    }
     for (std::size_t i = 0; i < fill; ++i) dst[i] = tile[i];  // the last partial line
     _mm_sfence();
   }
@@ -214,7 +318,15 @@ class curve {
     for (; i < fill && head > 0; ++i, --head) dst[i] = tile[i];
     if (head == 0) {
       const std::size_t lines_end = i + (fill - i) / line * line;
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+      for (; i < lines_end; i += line) {
+        if constexpr (sizeof(T) == 8) {
+          _mm512_stream_pd(reinterpret_cast<double*>(dst + i), _mm512_loadu_pd(reinterpret_cast<const double*>(tile + i)));
+        } else {
+          _mm512_stream_ps(reinterpret_cast<float*>(dst + i), _mm512_loadu_ps(reinterpret_cast<const float*>(tile + i)));
+        }
+      }
+#elif defined(__AVX__)
       for (; i < lines_end; i += 32 / sizeof(T)) {
         if constexpr (sizeof(T) == 8) {
           _mm256_stream_pd(reinterpret_cast<double*>(dst + i), _mm256_loadu_pd(reinterpret_cast<const double*>(tile + i)));
@@ -239,23 +351,22 @@ class curve {
   }
 #endif
 
+  // The samples i0 .. i0+count-1 of one segment (derivative 0, 1 or 2) at w = i / per_segment,
+  // row-major into out: Horner in w (sect. 1 of docs/math.md), see rows_horner.
   static void sample_segment(const segment_type& s, std::size_t i0, std::size_t count, T step, int derivative,
                              T* out) noexcept {
-    T k0[N], k1[N], k2[N], k3[N];
+    T k[4][N];
     const T ih = s.inv_h;
     for (int j = 0; j < N; ++j) {
       if (derivative == 0) {
-        k0[j] = s.c[0].v[j]; k1[j] = s.c[1].v[j]; k2[j] = s.c[2].v[j]; k3[j] = s.c[3].v[j];
-      } else if (derivative == 1) {
-        k0[j] = s.c[1].v[j] * ih; k1[j] = T(2) * s.c[2].v[j] * ih; k2[j] = T(3) * s.c[3].v[j] * ih; k3[j] = 0;
+        k[0][j] = s.c[0].v[j]; k[1][j] = s.c[1].v[j]; k[2][j] = s.c[2].v[j]; k[3][j] = s.c[3].v[j];
+      } else if (derivative == 1) {  // d/dt = (d/dw) / h
+        k[0][j] = s.c[1].v[j] * ih; k[1][j] = T(2) * s.c[2].v[j] * ih; k[2][j] = T(3) * s.c[3].v[j] * ih; k[3][j] = 0;
       } else {
-        k0[j] = (T(2) * s.c[2].v[j] * ih) * ih; k1[j] = (T(6) * s.c[3].v[j] * ih) * ih; k2[j] = 0; k3[j] = 0;
+        k[0][j] = (T(2) * s.c[2].v[j] * ih) * ih; k[1][j] = (T(6) * s.c[3].v[j] * ih) * ih; k[2][j] = 0; k[3][j] = 0;
       }
     }
-    for (std::size_t i = 0; i < count; ++i) {
-      const T w = static_cast<T>(i0 + i) * step;
-      for (int j = 0; j < N; ++j) out[i * N + j] = k0[j] + w * (k1[j] + w * (k2[j] + w * k3[j]));
-    }
+    detail::rows_horner<T, N>(k, i0, count, step, out);
   }
 
   std::vector<T> knots_;

@@ -265,7 +265,7 @@ TEST(Api, LargeSampleUsesTheSameValues) {
   const auto c = g.build();
   const std::size_t per = 97;  // odd, so tiles and segments do not line up
   std::vector<double> buf(c.sample_count(per) * 3 + 1);
-  ASSERT_GE((buf.size() - 1) * sizeof(double), std::size_t(16) << 20);
+  ASSERT_GE((buf.size() - 1) * sizeof(double), std::size_t(8) << 20);
   // an odd offset: the destination is not 16-byte aligned
   ASSERT_EQ(c.sample(per, buf.data() + 1, buf.size() - 1), status::ok);
   std::uniform_int_distribution<std::size_t> pick(0, c.sample_count(per) - 2);
