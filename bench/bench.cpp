@@ -93,29 +93,51 @@ int paper_percent(method m) {  // Table 1, relative to centripetal CR
   return 0;
 }
 
-template <class T, int N>
-double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) {
+// One point from its control points alone. The empty asm hides the segment index from the
+// compiler, so it loads the control points again for every point and cannot keep anything
+// computed from them from one point to the next (the same for every method).
+template <method M, class T, int N>
+inline point<T, N> one_point(const std::vector<point<T, N>>& pts, std::size_t r, T u, T ab) {
+#if defined(__GNUC__)
+  asm volatile("" : "+r"(r));
+#endif
+  if constexpr (M == method::uniform_cr) return catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
+  if constexpr (M == method::uniform_tps) return three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
+  if constexpr (M == method::centripetal_cr)
+    return catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
+  if constexpr (M == method::recursive_tps) return three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
+}
+
+template <method M, class T, int N>
+double one_shot(const std::vector<point<T, N>>& pts, std::size_t per) {
   const T step = T(1) / static_cast<T>(per), ab = T(0.5);
-  auto eval = [&](std::size_t r, T u) {
-    switch (m) {
-      case method::uniform_cr: return catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
-      case method::uniform_tps: return three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
-      case method::centripetal_cr: return catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
-      case method::recursive_tps: break;
-    }
-    return three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
-  };
-  // two accumulators, so that the sum's latency hides less of the evaluation's cost
+  // two accumulators, so that the sum's latency hides less of the evaluation's cost; the index i
+  // counted in T (exact) so that u = i step costs no integer conversion
   point<T, N> acc0{}, acc1{};
   for (std::size_t r = 1; r + 2 < pts.size(); ++r) {
     std::size_t i = 0;
-    for (; i + 2 <= per; i += 2) {
-      acc0 = acc0 + eval(r, static_cast<T>(i) * step);
-      acc1 = acc1 + eval(r, static_cast<T>(i + 1) * step);
+    T fi = 0;
+    for (; i + 2 <= per; i += 2, fi += T(2)) {
+      acc0 = acc0 + one_point<M>(pts, r, fi * step, ab);
+      acc1 = acc1 + one_point<M>(pts, r, (fi + T(1)) * step, ab);
     }
-    if (i < per) acc0 = acc0 + eval(r, static_cast<T>(i) * step);
+    if (i < per) acc0 = acc0 + one_point<M>(pts, r, fi * step, ab);
   }
-  return static_cast<double>((acc0 + acc1)[0]);
+  // every coordinate, so that none of them is optimised away
+  double sum = 0;
+  for (int j = 0; j < N; ++j) sum += static_cast<double>(acc0[j] + acc1[j]);
+  return sum;
+}
+
+template <class T, int N>
+double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) {
+  switch (m) {
+    case method::uniform_cr: return one_shot<method::uniform_cr>(pts, per);
+    case method::uniform_tps: return one_shot<method::uniform_tps>(pts, per);
+    case method::centripetal_cr: return one_shot<method::centripetal_cr>(pts, per);
+    case method::recursive_tps: break;
+  }
+  return one_shot<method::recursive_tps>(pts, per);
 }
 
 template <class T, int N>

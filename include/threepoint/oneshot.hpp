@@ -7,11 +7,20 @@
 // chord (the `extend` rule at that side).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "knot_rules.hpp"
 #include "tangent_rules.hpp"
+
+// The rare cases (chords that are not normal numbers, coincident neighbours) live in functions
+// that are not inlined, so that the common case of each *_at function stays small enough to inline.
+#if defined(__GNUC__)
+#define THREEPOINT_COLD __attribute__((noinline, cold))
+#else
+#define THREEPOINT_COLD
+#endif
 
 namespace threepoint {
 namespace detail {
@@ -28,13 +37,15 @@ point<T, N> hermite_point(const point<T, N>& p0, const point<T, N>& d, const poi
 // s = ||D||^beta (eq. 7) from the squared length, without the norm's square root where it can:
 // beta = 0.5 is sqrt(sqrt(D.D)). Falls back to the scaled norm when D.D is not a normal number.
 template <class T, int N>
-T knot_length(const point<T, N>& d, T beta) noexcept {
+THREEPOINT_COLD T knot_length_scaled(point<T, N> d, T beta) noexcept {
+  T h = 0;
+  power_interval(d, beta, h);
+  return h;
+}
+template <class T, int N>
+inline T knot_length(const point<T, N>& d, T beta) noexcept {
   const T dd = dot(d, d);
-  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max())) {
-    T h = 0;
-    power_interval(d, beta, h);
-    return h;
-  }
+  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max())) return knot_length_scaled(d, beta);
   if (beta == T(0.5)) return std::sqrt(std::sqrt(dd));
   if (beta == T(1)) return std::sqrt(dd);
   if (beta == T(0)) return T(1);
@@ -54,22 +65,30 @@ point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const p
   return f;
 }
 
+namespace detail {
+// s_r / s_{r-1} from the scaled norms, for chords whose squared length is not a normal number
+// (out of line, see THREEPOINT_COLD; by value, so that the caller need not keep them in memory).
+template <class T, int N>
+THREEPOINT_COLD T knot_ratio_scaled(point<T, N> d0, point<T, N> d, T beta) noexcept {
+  const T s0 = knot_length(d0, beta), s1 = knot_length(d, beta);
+  return s0 > 0 ? s1 / s0 : T(0);
+}
+}  // namespace detail
+
 // Recursive TPS (sect. 3, appendix 7.2.1 with ERRATA A3): the start tangent D_{r,r-1} / s_{r-1}
 // scaled to the segment, s_r / s_{r-1} D_{r,r-1}; w = v / s_r in [0, 1].
 template <class T, int N>
-point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, T w,
-                                     T beta) noexcept {
+inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1, T w,
+                                            T beta) noexcept {
   const point<T, N> d0 = p0 - pm, d = p1 - p0;
   // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
   const T dd0 = dot(d0, d0), dd1 = dot(d, d);
   T k;
-  if (dd0 >= std::numeric_limits<T>::min() && dd1 >= std::numeric_limits<T>::min() &&
-      dd0 <= std::numeric_limits<T>::max() && dd1 <= std::numeric_limits<T>::max()) {
+  if (std::min(dd0, dd1) >= std::numeric_limits<T>::min() && std::max(dd0, dd1) <= std::numeric_limits<T>::max()) {
     const T ratio = dd1 / dd0;
     k = beta == T(0.5) ? std::sqrt(std::sqrt(ratio)) : beta == T(1) ? std::sqrt(ratio) : std::pow(ratio, beta / T(2));
   } else {
-    const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta);
-    k = s0 > 0 ? s1 / s0 : T(0);
+    k = detail::knot_ratio_scaled(d0, d, beta);
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
   const T omw = T(1) - w;
@@ -88,17 +107,25 @@ point<T, N> catmull_rom_at(const point<T, N>& pm, const point<T, N>& p0, const p
 
 // Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
 // scaled to the segment; w = v / s_r in [0, 1].
+namespace detail {
+// A coincident neighbour (s0 or s2 zero): that side as under `extend`.
 template <class T, int N>
-point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
-                                     const point<T, N>& p2, T w, T beta) noexcept {
+THREEPOINT_COLD point<T, N> catmull_rom_recursive_coincident(const point<T, N>& p0, const point<T, N>& d0,
+                                                             const point<T, N>& d, const point<T, N>& d2, T s0, T s1,
+                                                             T s2, T w) noexcept {
+  const chord_quotient<T, N> q0 = make_quotient(d0, s0), q1 = make_quotient(d, s1), q2 = make_quotient(d2, s2);
+  const chord_quotient<T, N> a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
+  return hermite_point(p0, d, s1 * catmull_rom_tangent(a, q1, T(1)), s1 * catmull_rom_tangent(q1, b, T(1)), w);
+}
+}  // namespace detail
+
+template <class T, int N>
+inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
+                                            const point<T, N>& p2, T w, T beta) noexcept {
   const point<T, N> d0 = p0 - pm, d = p1 - p0, d2 = p2 - p1;
   const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta), s2 = detail::knot_length(d2, beta);
   if (!(s1 > 0)) return p0;  // a skipped segment
-  if (!(s0 > 0) || !(s2 > 0)) {  // a coincident neighbour: that side as under `extend`
-    const chord_quotient<T, N> q0 = make_quotient(d0, s0), q1 = make_quotient(d, s1), q2 = make_quotient(d2, s2);
-    const chord_quotient<T, N> a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
-    return detail::hermite_point(p0, d, s1 * catmull_rom_tangent(a, q1, T(1)), s1 * catmull_rom_tangent(q1, b, T(1)), w);
-  }
+  if (!(s0 > 0) || !(s2 > 0)) return detail::catmull_rom_recursive_coincident(p0, d0, d, d2, s0, s1, s2, w);
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
@@ -113,3 +140,5 @@ point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p
 }
 
 }  // namespace threepoint
+
+#undef THREEPOINT_COLD
