@@ -34,18 +34,22 @@ point<T, N> hermite_point(const point<T, N>& p0, const point<T, N>& d, const poi
   for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + h10 * a.v[i] + h11 * b.v[i] + h01 * d.v[i];
   return f;
 }
-// s = ||D||^beta (eq. 7) from the squared length, without the norm's square root where it can:
-// beta = 0.5 is sqrt(sqrt(D.D)). Falls back to the scaled norm when D.D is not a normal number.
+// s = ||D||^beta (eq. 7) of D = to - from, from the squared length, without the norm's square root
+// where it can: beta = 0.5 is sqrt(sqrt(D.D)). Falls back to the scaled norm when D.D is not a
+// normal number. The cold cases take the control points, which are in memory already, and compute
+// D again, so that the common case keeps D in registers.
 template <class T, int N>
-THREEPOINT_COLD T knot_length_scaled(point<T, N> d, T beta) noexcept {
+THREEPOINT_COLD T knot_length_scaled(const point<T, N>& from, const point<T, N>& to, T beta) noexcept {
   T h = 0;
-  power_interval(d, beta, h);
+  power_interval(to - from, beta, h);
   return h;
 }
 template <class T, int N>
-inline T knot_length(const point<T, N>& d, T beta) noexcept {
+inline T knot_length(const point<T, N>& from, const point<T, N>& to, T beta) noexcept {
+  const point<T, N> d = to - from;
   const T dd = dot(d, d);
-  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max())) return knot_length_scaled(d, beta);
+  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max()))
+    return knot_length_scaled(from, to, beta);
   if (beta == T(0.5)) return std::sqrt(std::sqrt(dd));
   if (beta == T(1)) return std::sqrt(dd);
   if (beta == T(0)) return T(1);
@@ -66,11 +70,11 @@ point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const p
 }
 
 namespace detail {
-// s_r / s_{r-1} from the scaled norms, for chords whose squared length is not a normal number
-// (out of line, see THREEPOINT_COLD; by value, so that the caller need not keep them in memory).
+// s_r / s_{r-1} from the scaled norms, for chords whose squared length is not a normal number.
 template <class T, int N>
-THREEPOINT_COLD T knot_ratio_scaled(point<T, N> d0, point<T, N> d, T beta) noexcept {
-  const T s0 = knot_length(d0, beta), s1 = knot_length(d, beta);
+THREEPOINT_COLD T knot_ratio_scaled(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
+                                    T beta) noexcept {
+  const T s0 = knot_length_scaled(pm, p0, beta), s1 = knot_length_scaled(p0, p1, beta);
   return s0 > 0 ? s1 / s0 : T(0);
 }
 }  // namespace detail
@@ -88,7 +92,7 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
     const T ratio = dd1 / dd0;
     k = beta == T(0.5) ? std::sqrt(std::sqrt(ratio)) : beta == T(1) ? std::sqrt(ratio) : std::pow(ratio, beta / T(2));
   } else {
-    k = detail::knot_ratio_scaled(d0, d, beta);
+    k = detail::knot_ratio_scaled(pm, p0, p1, beta);
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
   const T omw = T(1) - w;
@@ -110,10 +114,11 @@ point<T, N> catmull_rom_at(const point<T, N>& pm, const point<T, N>& p0, const p
 namespace detail {
 // A coincident neighbour (s0 or s2 zero): that side as under `extend`.
 template <class T, int N>
-THREEPOINT_COLD point<T, N> catmull_rom_recursive_coincident(const point<T, N>& p0, const point<T, N>& d0,
-                                                             const point<T, N>& d, const point<T, N>& d2, T s0, T s1,
-                                                             T s2, T w) noexcept {
-  const chord_quotient<T, N> q0 = make_quotient(d0, s0), q1 = make_quotient(d, s1), q2 = make_quotient(d2, s2);
+THREEPOINT_COLD point<T, N> catmull_rom_recursive_coincident(const point<T, N>& pm, const point<T, N>& p0,
+                                                             const point<T, N>& p1, const point<T, N>& p2, T s0,
+                                                             T s1, T s2, T w) noexcept {
+  const point<T, N> d = p1 - p0;
+  const chord_quotient<T, N> q0 = make_quotient(p0 - pm, s0), q1 = make_quotient(d, s1), q2 = make_quotient(p2 - p1, s2);
   const chord_quotient<T, N> a = q0.present ? q0 : q1, b = q2.present ? q2 : q1;
   return hermite_point(p0, d, s1 * catmull_rom_tangent(a, q1, T(1)), s1 * catmull_rom_tangent(q1, b, T(1)), w);
 }
@@ -123,9 +128,10 @@ template <class T, int N>
 inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                             const point<T, N>& p2, T w, T beta) noexcept {
   const point<T, N> d0 = p0 - pm, d = p1 - p0, d2 = p2 - p1;
-  const T s0 = detail::knot_length(d0, beta), s1 = detail::knot_length(d, beta), s2 = detail::knot_length(d2, beta);
+  const T s0 = detail::knot_length(pm, p0, beta), s1 = detail::knot_length(p0, p1, beta),
+          s2 = detail::knot_length(p1, p2, beta);
   if (!(s1 > 0)) return p0;  // a skipped segment
-  if (!(s0 > 0) || !(s2 > 0)) return detail::catmull_rom_recursive_coincident(p0, d0, d, d2, s0, s1, s2, w);
+  if (!(s0 > 0) || !(s2 > 0)) return detail::catmull_rom_recursive_coincident(pm, p0, p1, p2, s0, s1, s2, w);
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
