@@ -166,15 +166,26 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
     vals = [(v, peers[("scipy", v)]["eval_ms"] / peers[("threepoint", v)]["eval_ms"]) for v in CR_VARIANTS
             if ("scipy", v) in peers and ("threepoint", v) in peers]
     if vals:
+        measured = ", ".join(f"{v} {x:.1f}x" for v, x in vals)
+        floor = store_floor_ns(cpp, py)
+        if floor and not all(x >= 20 for _, x in vals):
+            need = min(peers[("scipy", v)]["eval_ms"] for v, _ in vals) * 1e6 / peers[("scipy", vals[0][0])]["samples"] / 20
+            measured += (f" (20x needs at most {g(need)} ns per point; streaming stores alone take {g(floor)} ns per "
+                         "point for this output on one core of this machine)")
         t.add("Python sample() >= 20x faster than scipy, same workload (both return a new array)",
-              ", ".join(f"{v} {x:.1f}x" for v, x in vals), all(x >= 20 for _, x in vals))
+              measured, all(x >= 20 for _, x in vals))
     jpeers = peer_rows(js)
     for impl, need in (("curve-interpolator", 10), ("three.js", 30)):
         vals = [(v, jpeers[(impl, v)]["eval_ms"] / jpeers[("threepoint", v)]["eval_ms"]) for v in CR_VARIANTS
                 if (impl, v) in jpeers and ("threepoint", v) in jpeers]
         if vals:
+            measured = ", ".join(f"{v} {x:.1f}x" for v, x in vals)
+            if not all(x >= need for _, x in vals):
+                ns = min(jpeers[(impl, v)]["eval_ms"] for v, _ in vals) * 1e6 / jpeers[(impl, vals[0][0])]["samples"]
+                ours = min(jpeers[("threepoint", v)]["eval_ms"] for v, _ in vals) * 1e6 / jpeers[("threepoint", vals[0][0])]["samples"]
+                measured += f" ({need}x needs at most {g(ns / need)} ns per point; ours {g(ours)})"
             t.add(f"TypeScript sampling into a Float64Array >= {need}x faster than {impl}",
-                  ", ".join(f"{v} {x:.1f}x" for v, x in vals), all(x >= need for _, x in vals))
+                  measured, all(x >= need for _, x in vals))
     checked = [r for r in kind(py, "peer") + kind(js, "peer") if r.get("agrees") is not None]
     if checked:
         worst = max(checked, key=lambda r: r["max_rel_diff"])
@@ -190,6 +201,16 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
               f"slope {slope:.2f} (over all sizes from {growth[0]['points']:,}: {growth_slope(growth):.2f})",
               slope <= 1.15)
     return t
+
+
+def store_floor_ns(cpp: list[dict], py: list[dict]) -> float | None:
+    """ns per point that one core's streaming stores alone take for the peers' output (3 doubles a
+    point), at the bandwidth the double 3-D batch run measured."""
+    b = next((r for r in kind(cpp, "batch") if (r["scalar"], r["dim"]) == ("double", 3)), None)
+    w = one(py, "workload")
+    if not b or not w:
+        return None
+    return w["dim"] * 8 / b["stream_store_gbps"]
 
 
 def l2_bytes() -> int:
@@ -230,8 +251,9 @@ def section_table1(cpp: list[dict], machine: dict) -> str:
     n, per = machine.get("points", 1000000), machine.get("per_segment", 100)
     out = [f"{n:,} random control points (uniform in [-100, 100]), {per} interpolated points per segment, "
            "alpha = beta = 0.5, every point computed from its 3 or 4 control points alone (the `*_at` "
-           "functions of `oneshot.hpp`: no per-segment precomputation), summed so that nothing is optimised "
-           f"away; best of {machine.get('repeats', 3)}. The paper used an Intel Core i7-6700 at 3.4 GHz and gcc 5.4.0.",
+           "functions of `oneshot.hpp`: no per-segment precomputation; the segment index is hidden from the compiler "
+           "for every point, so nothing computed from the control points is kept from one point to the next), every "
+           f"coordinate summed so that nothing is optimised away; best of {machine.get('repeats', 3)}. The paper used an Intel Core i7-6700 at 3.4 GHz and gcc 5.4.0.",
            "", "Time relative to centripetal CR, beside the paper's Table 1:", ""]
     hdr = ["method", "paper (s)", "paper"] + [f"{s} {d}-D" for s, d in CONFIGS]
     rows = []
@@ -252,8 +274,10 @@ def section_batch(cpp: list[dict], py: list[dict]) -> str:
     out = ["Recursive TPS (beta = 0.5) built once into Hermite segments (`curve<T, N>`), then "
            "`curve::sample(100, out)` into a buffer that was written before (so no page faults are timed). "
            "*Stored* writes every point; *accumulated* evaluates the same points and only sums them. The "
-           "physical limit is a loop of non-temporal (streaming) stores writing the same number of bytes "
-           "into the same buffer; the fraction is the sampler's share of that bandwidth.", ""]
+           "physical limit is a loop of the widest non-temporal (streaming) stores the target has (64 bytes with "
+           "AVX-512) writing the same number of bytes into the same buffer; the fraction is the sampler's share "
+           "of that bandwidth. The sampler also reads its segments (144 bytes each for double 3-D, 6% of what it "
+           "writes at 100 points per segment), which the limit does not.", ""]
     rows = []
     for r in batch:
         mb = r["points"] * r["dim"] * (8 if r["scalar"] == "double" else 4) / 1e6
@@ -351,6 +375,16 @@ def section_peers(py: list[dict], js: list[dict]) -> str:
         out += ["### TypeScript / JavaScript (Node)", "", peers_table(j, "TS"), ""]
         notes = {r["impl"]: r["note"] for r in j if r.get("note")}
         out += [f"* {k}: {v}" for k, v in notes.items()]
+        limits = [r for r in js if r.get("kind") in ("js_store_limit", "js_store_limit_point", "js_fill_limit")]
+        ours = [r for r in j if r["impl"] == "threepoint"]
+        if limits and ours:
+            best = min(r["eval_ms"] * 1e6 / r["samples"] for r in ours)
+            out += ["", "What the JavaScript side can reach: the same number of doubles written into the same "
+                    "Float64Array with nothing to compute, in the same run. `fill` is V8's builtin, with no checks per "
+                    "element; the loops pay V8's checks on every element access, as ours does.", ""]
+            out.append(table(["loop", "ns/point", "GB/s", "ours (fastest variant) / this"],
+                             [[f"`{r['loop']}`", g(r["ns_per_point"]), g(r["gb_per_s"]), f"{best / r['ns_per_point']:.2f}"]
+                              for r in limits], "lrrr"))
     return "\n".join(out) + "\n"
 
 

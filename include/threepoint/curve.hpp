@@ -108,21 +108,34 @@ inline void rows_horner_vectors(const T (&k)[4][N], std::size_t i0, std::size_t 
 
 // Points i0 .. i0+count-1 of one segment, row-major into out: F(w) = k0 + w (k1 + w (k2 + w k3))
 // at w = i * step (Horner, docs/math.md sect. 1). Each value is computed by the same operations in
-// the vector loop and in the scalar loop, which does the remainder.
+// the vector loop and in the scalar loop, which does the points before the first vector-aligned
+// point (a vector store across two cache lines costs two) and the remainder.
+template <class T, int N>
+inline void rows_horner_scalar(const T (&k)[4][N], std::size_t i0, std::size_t from, std::size_t to, T step,
+                               T* out) noexcept {
+  for (std::size_t i = from; i < to; ++i) {
+    const T w = static_cast<T>(i0 + i) * step;
+    for (int j = 0; j < N; ++j) out[i * N + j] = k[0][j] + w * (k[1][j] + w * (k[2][j] + w * k[3][j]));
+  }
+}
 template <class T, int N>
 inline void rows_horner(const T (&k)[4][N], std::size_t i0, std::size_t count, T step, T* out) noexcept {
   std::size_t i = 0;
 #ifdef THREEPOINT_ROW_VECTORS
   using rv = row_vectors<T, N>;
-  const std::size_t steps = count / std::size_t(rv::points);
-  if (steps > 0)
-    rows_horner_vectors<T, N>(k, i0, steps, step, out, std::make_integer_sequence<int, rv::vectors>{});
-  i = steps * std::size_t(rv::points);
-#endif
-  for (; i < count; ++i) {
-    const T w = static_cast<T>(i0 + i) * step;
-    for (int j = 0; j < N; ++j) out[i * N + j] = k[0][j] + w * (k[1][j] + w * (k[2][j] + w * k[3][j]));
+  constexpr std::size_t P = std::size_t(rv::points);
+  if (count >= 2 * P) {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(out);
+    std::size_t peel = 0;  // points before the first one that starts on a vector boundary
+    while (peel < P && (a + peel * N * sizeof(T)) % vector_bytes != 0) ++peel;
+    if (peel == P) peel = 0;  // no point starts on one: unaligned stores throughout
+    rows_horner_scalar(k, i0, 0, peel, step, out);
+    const std::size_t steps = (count - peel) / P;
+    rows_horner_vectors<T, N>(k, i0 + peel, steps, step, out + peel * N, std::make_integer_sequence<int, rv::vectors>{});
+    i = peel + steps * P;
   }
+#endif
+  rows_horner_scalar(k, i0, i, count, step, out);
 }
 
 #if defined(__GNUC__) && !defined(__clang__)
