@@ -49,12 +49,16 @@ def log(msg: str) -> None:
 def best_of(repeats: int, f):
     """Best wall time of `repeats` calls of f (seconds) and the last result."""
     best, out = float("inf"), None
-    for _ in range(repeats):
-        out = None  # free the previous result first, as a caller that drops it would
-        gc.collect()
-        t0 = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t0)
+    gc.collect()
+    gc.disable()  # no collection inside a timing; none between the calls either, which would evict the caches
+    try:
+        for _ in range(repeats):
+            out = None  # free the previous result first, as a caller that drops it would
+            t0 = time.perf_counter()
+            out = f()
+            best = min(best, time.perf_counter() - t0)
+    finally:
+        gc.enable()
     return best, out
 
 
@@ -172,7 +176,8 @@ def main() -> int:
 
     n = a.n or (1000 if a.quick else 10000)
     per = PER_SEGMENT
-    reps_fast, reps_scipy, reps_splines = (3, 2, 1) if a.quick else (10, 3, 1)
+    # quick: our calls take a tenth of a millisecond there, so more of them for a stable best
+    reps_fast, reps_scipy, reps_splines = (20, 2, 1) if a.quick else (10, 3, 1)
     p = control_points(n)
     a.points.parent.mkdir(parents=True, exist_ok=True)
     p.astype("<f8").tofile(a.points)
