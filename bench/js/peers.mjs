@@ -12,6 +12,16 @@
 //   getPointAtTime(t, target) at the same t (its parametric time: segment index plus local t, not
 //   arc length), reusing one target array.
 // Both peers extend the ends as we do (P_{-1} = 2 P_0 - P_1), so every segment is compared.
+// * warm-up, the same for every implementation (ours, both peers and the limits below): before
+//   anything is timed, build a curve and sample it (a limit: write out) again and again, until 3
+//   calls in a row have not beaten the fastest call so far by 2% (at least 5 calls, at most 30;
+//   --quick: 3 and 10). A fixed small count is not enough: V8 compiles in the background, and
+//   pinned to one core its compiler and garbage collector share that core, so after 3 calls an
+//   implementation could still run code of an earlier tier (js/src/curve.ts, SAMPLE_RUN). The
+//   JSON has the number of warm-up calls.
+// * the limit of the JS side: a plain loop writing the same samples * 3 doubles into the same out
+//   (out[o] = o), best of as many repeats as ours; the same with one point (three stores) per
+//   iteration; and out.fill(), what one core's stores reach without V8's checks.
 import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -47,6 +57,22 @@ function bestOf(repeats, f) {
     best = Math.min(best, now() - t0);
   }
   return [best, out];
+}
+
+// Calls f until its time has stopped improving (see the header); returns the number of calls.
+function warmUp(f, quick) {
+  const least = quick ? 3 : 5, most = quick ? 10 : 30;
+  let best = Infinity, calm = 0, calls = 0;
+  while (calls < most && (calls < least || calm < 3)) {
+    const t0 = now();
+    f();
+    const t = now() - t0;
+    ++calls;
+    if (t < best * 0.98) calm = 0;
+    else ++calm;
+    best = Math.min(best, t);
+  }
+  return calls;
 }
 
 function maxRelDiff(a, b, scale) {
@@ -100,6 +126,21 @@ function ciSample(curve, n, per, out) {
   return out;
 }
 
+// ---- the limit: the same stores with nothing to compute ------------------------------------------
+function storeLoop(out, values) {
+  for (let o = 0; o < values; ++o) out[o] = o;
+  return out;
+}
+function storePoints(out, values) {
+  for (let o = 0; o < values; o += 3) {
+    out[o] = o; out[o + 1] = o; out[o + 2] = o;
+  }
+  return out;
+}
+function storeFill(out, values) {
+  return out.fill(1, 0, values);
+}
+
 function main() {
   const a = args();
   const bytes = readFileSync(a.points);
@@ -107,7 +148,8 @@ function main() {
   const n = data.length / DIM, per = a.per, samples = (n - 1) * per + 1;
   let scale = 0;
   for (const x of data) scale = Math.max(scale, Math.abs(x));
-  const reps = a.quick ? 3 : 10, repsSlow = a.quick ? 2 : 5;
+  // the same number of timed calls for every implementation: a best of more calls would favour one
+  const reps = a.quick ? 3 : 10, repsSlow = reps;
   const versions = {
     node: process.versions.node, v8: process.versions.v8, threepoint: version,
     three: pkgVersion('three') + ` (r${REVISION})`,
@@ -118,27 +160,42 @@ function main() {
   console.log(`  workload: ${n} control points x ${per} per segment, ${DIM}-D double (${samples} samples)`);
   console.log('  versions: ' + Object.entries(versions).map(([k, v]) => `${k} ${v}`).join(', '));
 
-  const add = (impl, variant, build, evalS, total, diff, note) => {
+  const add = (impl, variant, warm, build, evalS, total, diff, note) => {
     rows.push({
-      kind: 'peer', lang: 'js', impl, variant, points: n, per_segment: per, samples,
+      kind: 'peer', lang: 'js', impl, variant, points: n, per_segment: per, samples, warmup_calls: warm,
       build_ms: build * 1e3, eval_ms: evalS * 1e3, total_ms: total * 1e3, ns_per_point: total / samples * 1e9,
       max_rel_diff: diff, agrees: diff === null ? null : diff <= TOLERANCE,
       compared: diff === null ? '' : 'all segments (both extend the ends as we do)', note,
     });
     const agree = diff === null ? '' : `  diff ${diff.toExponential(1)} (${diff <= TOLERANCE ? 'ok' : 'DIFFERS'})`;
     console.log(`  ${impl.padEnd(18)} ${variant.padEnd(15)} build ${(build * 1e3).toFixed(2).padStart(8)} ms  eval `
-      + `${(evalS * 1e3).toFixed(2).padStart(9)} ms  total ${(total * 1e3).toFixed(2).padStart(9)} ms${agree}`);
+      + `${(evalS * 1e3).toFixed(2).padStart(9)} ms  total ${(total * 1e3).toFixed(2).padStart(9)} ms  warm-up ${String(warm).padStart(2)}${agree}`);
   };
 
   const out = new Float64Array(samples * DIM);
   const reference = {};
   for (const [variant, make] of Object.entries(ours)) {
-    for (let w = 0; w < 3; ++w) make(data).sample(per, out);  // JIT warm-up
+    const warm = warmUp(() => make(data).sample(per, out), a.quick);
     const [b, c] = bestOf(reps, () => make(data));
     const [e] = bestOf(reps, () => c.sample(per, out));
     const [t] = bestOf(reps, () => make(data).sample(per, out));
     reference[variant] = out.slice();
-    add('threepoint', variant, b, e, t, null, 'sample(perSegment, out) into a preallocated Float64Array');
+    add('threepoint', variant, warm, b, e, t, null, 'sample(perSegment, out) into a preallocated Float64Array');
+  }
+  const values = samples * DIM;
+  const oursEval = rows.filter((r) => r.impl === 'threepoint').map((r) => [r.variant, r.eval_ms / 1e3]);
+  const limits = [
+    ['js_store_limit', storeLoop, 'out[o] = o'],
+    ['js_store_limit_point', storePoints, 'out[o], out[o+1], out[o+2] = o'],
+    ['js_fill_limit', storeFill, 'out.fill(1)'],
+  ];
+  for (const [kind, store, loop] of limits) {
+    const warm = warmUp(() => store(out, values), a.quick);
+    const [s] = bestOf(reps, () => store(out, values));
+    rows.push({ kind, loop, values, warmup_calls: warm, ns_per_point: s / samples * 1e9, gb_per_s: values * 8 / s / 1e9 });
+    console.log(`  ${kind.padEnd(20)} ${loop.padEnd(30)} ${(s * 1e3).toFixed(2).padStart(6)} ms = `
+      + `${(s / samples * 1e9).toFixed(2)} ns/point, ${(values * 8 / s / 1e9).toFixed(1)} GB/s; threepoint eval / this: `
+      + oursEval.map(([v, e]) => `${(e / s).toFixed(2)} (${v})`).join(', '));
   }
   const peers = [
     ['three.js', threeBuild, threeSample, 'CatmullRomCurve3.getPoint(t, target), one Vector3 reused'],
@@ -147,12 +204,12 @@ function main() {
   for (const [impl, build, sample, note] of peers)
     for (const variant of ['uniform CR', 'centripetal CR']) {
       out.fill(NaN);
-      sample(build(data, variant), n, per, out);  // JIT warm-up
+      const warm = warmUp(() => sample(build(data, variant), n, per, out), a.quick);
       const [b, c] = bestOf(repsSlow, () => build(data, variant));
       const [e] = bestOf(repsSlow, () => sample(c, n, per, out));  // warm: curve-interpolator's coefficient cache is filled
       out.fill(NaN);
       const [t] = bestOf(repsSlow, () => sample(build(data, variant), n, per, out));
-      add(impl, variant, b, e, t, maxRelDiff(out, reference[variant], scale), note);
+      add(impl, variant, warm, b, e, t, maxRelDiff(out, reference[variant], scale), note);
     }
 
   if (a.json) {

@@ -28,6 +28,8 @@ export class Curve {
   private readonly loc_: Location = { segment: 0, w: 0 };
   private readonly k_: Float64Array; // sample(): the Horner coefficients of one segment, 4 x dim
   private readonly p_: Float64Array; // sample(): the end point
+  private w_ = new Float64Array(0); // sample(): w = i * step, i < wPer_; allocates only when it first sees a larger perSegment
+  private wPer_ = 0; // the perSegment that w_ holds
 
   // For generators: knots (n values), segments (n - 1), per-segment loop guarantee, tangent rule.
   constructor(knots: Float64Array, segments: HermiteSegment[], loopFree: Uint8Array, rule: TangentRule, dim: number) {
@@ -118,61 +120,26 @@ export class Curve {
 
   // The Table 1 workload: per segment the points at w = i / perSegment, i = 0 .. perSegment-1,
   // then the end point; written row-major (point after point, dim values each) into out, which
-  // must hold sampleCount(perSegment) * dim values. derivative 0, 1 or 2. No allocation.
+  // must hold sampleCount(perSegment) * dim values. derivative 0, 1 or 2. Allocates nothing, except
+  // the table of w the first time it sees a larger perSegment than before.
   trySample(perSegment: number, out: Float64Array, derivative = 0): Status {
     const segs = this.segments, N = this.dim;
     if (segs.length === 0) return Status.tooFewPoints;
     if (!(Number.isInteger(perSegment) && perSegment > 0) || !validDerivative(derivative)) return Status.badParameter;
     if (!(out instanceof Float64Array) || out.length < this.sampleCount(perSegment) * N) return Status.sizeMismatch;
-    const step = 1 / perSegment;
-    const k = this.k_;
-    // per segment: the Horner coefficients of the derivative, then the samples. Written out here
-    // (C++: sample_segment) so that no double is passed to a call, which could box it.
-    for (let r = 0; r < segs.length; ++r) {
-      const sg = segs[r]!, c = sg.c, offset = r * perSegment * N;
-      const ih = sg.invH;
-      for (let j = 0; j < N; ++j) {
-        if (derivative === 0) {
-          k[j] = c[j]!; k[N + j] = c[N + j]!; k[2 * N + j] = c[2 * N + j]!; k[3 * N + j] = c[3 * N + j]!;
-        } else if (derivative === 1) {
-          k[j] = c[N + j]! * ih; k[N + j] = 2 * c[2 * N + j]! * ih; k[2 * N + j] = 3 * c[3 * N + j]! * ih; k[3 * N + j] = 0;
-        } else {
-          k[j] = (2 * c[2 * N + j]! * ih) * ih; k[N + j] = (6 * c[3 * N + j]! * ih) * ih; k[2 * N + j] = 0; k[3 * N + j] = 0;
-        }
-      }
-      // the same Horner sums; for two and three coordinates with the coefficients in locals, which
-      // V8 keeps in registers (the generic loop reloads them from the array for every point)
-      if (N === 2) {
-        const a0 = k[0]!, a1 = k[2]!, a2 = k[4]!, a3 = k[6]!, b0 = k[1]!, b1 = k[3]!, b2 = k[5]!, b3 = k[7]!;
-        for (let i = 0, o = offset; i < perSegment; ++i, o += 2) {
-          const w = i * step;
-          out[o] = a0 + w * (a1 + w * (a2 + w * a3));
-          out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
-        }
-      } else if (N === 3) {
-        const a0 = k[0]!, a1 = k[3]!, a2 = k[6]!, a3 = k[9]!, b0 = k[1]!, b1 = k[4]!, b2 = k[7]!, b3 = k[10]!;
-        const c0 = k[2]!, c1 = k[5]!, c2 = k[8]!, c3 = k[11]!;
-        for (let i = 0, o = offset; i < perSegment; ++i, o += 3) {
-          const w = i * step;
-          out[o] = a0 + w * (a1 + w * (a2 + w * a3));
-          out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
-          out[o + 2] = c0 + w * (c1 + w * (c2 + w * c3));
-        }
-      } else {
-        for (let i = 0; i < perSegment; ++i) {
-          const w = i * step;
-          const o = offset + i * N;
-          for (let j = 0; j < N; ++j) out[o + j] = k[j]! + w * (k[N + j]! + w * (k[2 * N + j]! + w * k[3 * N + j]!));
-        }
-      }
-    }
+    // the end point first, so that no code runs for the first time after the segments (see SAMPLE_RUN)
     const lastSeg = segs[this.last_]!;
     const last = lastSeg.derivativeAt(lastSeg.skipped() ? 0 : 1, derivative, this.p_);
     const tail = segs.length * perSegment * N;
     for (let i = 0; i < N; ++i) out[tail + i] = last[i]!;
+    const wt = this.wTable(perSegment), k = this.k_;
+    // the segments in runs of about SAMPLE_RUN points, one call of sampleSegments each
+    const run = Math.max(1, Math.floor(SAMPLE_RUN / perSegment));
+    for (let r = 0; r < segs.length; r += run)
+      sampleSegments(segs, r, Math.min(r + run, segs.length), perSegment, derivative, wt, k, out);
     return Status.ok;
   }
-  // The same, throwing; allocates `out` only when it is not given.
+  // The same, throwing; allocates `out` only when it is not given (and the table as trySample).
   sample(perSegment: number, out?: Float64Array, derivative = 0): Float64Array {
     if (this.segments.length === 0) throw new InvalidInput(Status.tooFewPoints, 'threepoint: the curve is empty');
     if (!(Number.isInteger(perSegment) && perSegment > 0))
@@ -204,10 +171,124 @@ export class Curve {
     return this.loopFree_[r] !== 0;
   }
 
+  // The w of sample(): w_[i] = i * step with step = 1 / perSegment, exactly as the C++ computes
+  // them; filled again only when perSegment changes, reallocated only when it grows.
+  private wTable(perSegment: number): Float64Array {
+    if (this.wPer_ !== perSegment) {
+      if (this.w_.length < perSegment) this.w_ = new Float64Array(perSegment);
+      const w = this.w_, step = 1 / perSegment;
+      for (let i = 0; i < perSegment; ++i) w[i] = i * step;
+      this.wPer_ = perSegment;
+    }
+    return this.w_;
+  }
+
   private clamp(t: number): number {
     if (!(t > this.domainBegin())) return this.domainBegin();
     if (t > this.domainEnd()) return this.domainEnd();
     return t;
+  }
+}
+
+// Points per call of sampleSegments, about: enough that the call costs nothing, few enough that a
+// large sample() calls it hundreds of times. V8 then compiles sampleSegments as a whole function
+// during the first sample(), from the feedback of complete calls, and later calls run that code.
+// With all segments in one loop, V8 compiled that loop while it ran (on-stack replacement) from
+// the feedback of part of the first call: the code deoptimized on leaving the loop, every call,
+// and the function itself stayed unoptimized, so the tier that ran depended on timing.
+const SAMPLE_RUN = 4096;
+
+// Segments r0 .. r1-1 of trySample (C++: sample_segment): per segment the Horner coefficients of
+// the derivative, then the points at w = wt[i], i < perSegment. Its arguments are objects and small
+// integers: no double is passed to the call, which could box it.
+function sampleSegments(segs: readonly HermiteSegment[], r0: number, r1: number, perSegment: number, derivative: number,
+  wt: Float64Array, scratch: Float64Array, out: Float64Array): void {
+  const N = scratch.length >> 2;
+  for (let r = r0; r < r1; ++r) {
+    const sg = segs[r]!, c = sg.c, ih = sg.invH, offset = r * perSegment * N;
+    // the coefficients of F itself are the segment's own
+    const k = derivative === 0 ? c : scratch;
+    if (derivative === 1) {
+      for (let j = 0; j < N; ++j) {
+        k[j] = c[N + j]! * ih; k[N + j] = 2 * c[2 * N + j]! * ih; k[2 * N + j] = 3 * c[3 * N + j]! * ih; k[3 * N + j] = 0;
+      }
+    } else if (derivative === 2) {
+      for (let j = 0; j < N; ++j) {
+        k[j] = (2 * c[2 * N + j]! * ih) * ih; k[N + j] = (6 * c[3 * N + j]! * ih) * ih; k[2 * N + j] = 0; k[3 * N + j] = 0;
+      }
+    }
+    // the same Horner sums; for two and three coordinates with the coefficients in locals, which
+    // V8 keeps in registers (the generic loop reloads them from the array for every point)
+    if (N === 2) {
+      const a0 = k[0]!, a1 = k[2]!, a2 = k[4]!, a3 = k[6]!, b0 = k[1]!, b1 = k[3]!, b2 = k[5]!, b3 = k[7]!;
+      for (let i = 0, o = offset; i < perSegment; ++i, o += 2) {
+        const w = wt[i]!;
+        out[o] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
+      }
+    } else if (N === 3 && out.length <= 0x7fffffff) {  // `| 0` below needs 32-bit indices
+      const a0 = k[0]!, a1 = k[3]!, a2 = k[6]!, a3 = k[9]!, b0 = k[1]!, b1 = k[4]!, b2 = k[7]!, b3 = k[10]!;
+      const c0 = k[2]!, c1 = k[5]!, c2 = k[8]!, c3 = k[11]!;
+      // ten points per iteration: V8 checks `out` and `wt` (map, length, data pointer) and the
+      // stack once per iteration, and `| 0` makes each index a 32-bit add without an overflow check
+      // (bench/js/peers.mjs: about 2.2 ns per point, 2.55 with two points per iteration and `o + 1`)
+      const whole = perSegment - perSegment % 10;
+      let i = 0, o = offset, w = 0;
+      for (; i < whole; i = (i + 10) | 0, o = (o + 30) | 0) {
+        w = wt[i]!;
+        out[o] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 1) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 2) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 1) | 0]!;
+        out[(o + 3) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 4) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 5) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 2) | 0]!;
+        out[(o + 6) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 7) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 8) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 3) | 0]!;
+        out[(o + 9) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 10) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 11) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 4) | 0]!;
+        out[(o + 12) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 13) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 14) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 5) | 0]!;
+        out[(o + 15) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 16) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 17) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 6) | 0]!;
+        out[(o + 18) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 19) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 20) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 7) | 0]!;
+        out[(o + 21) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 22) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 23) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 8) | 0]!;
+        out[(o + 24) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 25) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 26) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+        w = wt[(i + 9) | 0]!;
+        out[(o + 27) | 0] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[(o + 28) | 0] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[(o + 29) | 0] = c0 + w * (c1 + w * (c2 + w * c3));
+      }
+      for (; i < perSegment; ++i, o += 3) {
+        w = wt[i]!;
+        out[o] = a0 + w * (a1 + w * (a2 + w * a3));
+        out[o + 1] = b0 + w * (b1 + w * (b2 + w * b3));
+        out[o + 2] = c0 + w * (c1 + w * (c2 + w * c3));
+      }
+    } else {
+      for (let i = 0; i < perSegment; ++i) {
+        const w = wt[i]!;
+        const o = offset + i * N;
+        for (let j = 0; j < N; ++j) out[o + j] = k[j]! + w * (k[N + j]! + w * (k[2 * N + j]! + w * k[3 * N + j]!));
+      }
+    }
   }
 }
 

@@ -119,6 +119,33 @@ describe('evaluation and domain (docs/math.md, "Evaluation and domain")', () => 
     expect(c.trySample(10, new Float64Array(81))).toBe(Status.sizeMismatch);
     expect(c.trySample(2.5, new Float64Array(82))).toBe(Status.badParameter);
   });
+  // The C++ order of operations, bit for bit: w = i * step with step = 1 / perSegment, and per
+  // coordinate k0 + w (k1 + w (k2 + w k3)) from the coefficients of the derivative (curve.hpp,
+  // sample_segment). Also when perSegment changes from call to call on one curve (the table of w).
+  it('sample() is exactly the Horner sum at w = i * (1 / perSegment), for any sequence of perSegment', () => {
+    for (const dim of [1, 2, 3, 4]) {
+      const data = Float64Array.from({ length: 9 * dim }, (_, i) => Math.sin(1.7 * i) * (1 + i));
+      const cv = new ThreePointSpline({ data, dim }, { beta: 0.5 });
+      for (const per of [23, 1, 10, 7, 100, 23, 31])
+        for (const der of [0, 1, 2]) {
+          const out = cv.sample(per, new Float64Array(cv.sampleCount(per) * dim), der);
+          const step = 1 / per;
+          for (let r = 0; r < cv.size(); ++r) {
+            const { c, invH: ih } = cv.segments[r]!;
+            for (let j = 0; j < dim; ++j) {
+              const k = der === 0 ? [c[j]!, c[dim + j]!, c[2 * dim + j]!, c[3 * dim + j]!]
+                : der === 1 ? [c[dim + j]! * ih, 2 * c[2 * dim + j]! * ih, 3 * c[3 * dim + j]! * ih, 0]
+                  : [(2 * c[2 * dim + j]! * ih) * ih, (6 * c[3 * dim + j]! * ih) * ih, 0, 0];
+              for (let i = 0; i < per; ++i) {
+                const w = i * step;
+                expect(Object.is(out[(r * per + i) * dim + j], k[0]! + w * (k[1]! + w * (k[2]! + w * k[3]!))),
+                  `dim ${dim} per ${per} derivative ${der} segment ${r} point ${i} coordinate ${j}`).toBe(true);
+              }
+            }
+          }
+        }
+    }
+  });
   it('segment() and loopFree() check the index', () => {
     expect(() => c.segment(4)).toThrow(RangeError);
     expect(() => c.loopFree(-1)).toThrow(RangeError);

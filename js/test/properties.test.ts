@@ -108,27 +108,31 @@ describe.each(configs)('$name', (c) => {
     }), fcParams);
   });
 
+  // dims 2 and 3 have loops of their own in sampleSegments (3 with ten points per iteration, hence
+  // per up to 23: whole iterations and every remainder); 4 takes the generic loop
   it('sample() writes the same points as evaluate(), row-major, with the end point last', () => {
-    fc.assert(fc.property(pointsAndTimes(2, 2, 8), fc.integer({ min: 1, max: 9 }), fc.integer({ min: 0, max: 2 }),
+    const data = fc.constantFrom(2, 3, 4).chain((dim) => pointsAndTimes(dim, 2, 8));
+    fc.assert(fc.property(data, fc.integer({ min: 1, max: 23 }), fc.integer({ min: 0, max: 2 }),
       ({ pts, times }, per, der) => {
+        const N = pts[0]!.length;
         const cv = build(c, pts, times);
-        const out = new Float64Array(cv.sampleCount(per) * 2 + 3).fill(7);
+        const out = new Float64Array(cv.sampleCount(per) * N + 3).fill(7);
         expect(cv.sample(per, out, der)).toBe(out);
         for (let r = 0; r < cv.size(); ++r) {
           const s = cv.segments[r]!;
           for (let i = 0; i < per; ++i) {
             const want = s.derivativeAt(s.skipped() ? 0 : i / per, der);
-            const o = (r * per + i) * 2;
+            const o = (r * per + i) * N;
             const S = segScale(s) * (der === 0 ? 1 : der === 1 ? s.invH : s.invH * s.invH);
-            expect(distInf(out.subarray(o, o + 2), want)).toBeLessThanOrEqual(1e-13 * S);
+            expect(distInf(out.subarray(o, o + N), want)).toBeLessThanOrEqual(1e-13 * S);
           }
         }
         const end = cv.evaluate(cv.domainEnd(), der);
         const last = cv.segments[cv.locate(cv.domainEnd()).segment]!;
         const S = segScale(last) * (der === 0 ? 1 : der === 1 ? last.invH : last.invH * last.invH) * (1 + last.invH);
-        const o = cv.size() * per * 2;
-        expect(distInf(out.subarray(o, o + 2), end)).toBeLessThanOrEqual(1e-12 * (1 + S));
-        expect(Array.from(out.subarray(o + 2))).toEqual([7, 7, 7]); // nothing written past sampleCount
+        const o = cv.size() * per * N;
+        expect(distInf(out.subarray(o, o + N), end)).toBeLessThanOrEqual(1e-12 * (1 + S));
+        expect(Array.from(out.subarray(o + N))).toEqual([7, 7, 7]); // nothing written past sampleCount
       }), fcParams);
   });
 });
