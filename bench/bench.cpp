@@ -467,6 +467,10 @@ int main(int argc, char** argv) {
       s.json = argv[++i];
     } else if (a == "--only" && i + 1 < argc) {
       s.only = argv[++i];
+      if (s.only != "table1" && s.only != "stream" && s.only != "batch" && s.only != "growth") {
+        std::fprintf(stderr, "threepoint_bench: --only takes table1, stream, batch or growth, not '%s'\n", s.only.c_str());
+        return 2;
+      }
     } else {
       std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE] [--only table1|stream|batch|growth]\n"
                            "       threepoint_bench --sample-only METHOD PER DIM POINTS.f64 [REPEATS]\n");

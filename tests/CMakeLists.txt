@@ -35,8 +35,8 @@ else()
 endif()
 add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=${_tp_count})
 
-# The same API tests built for this machine's CPU (-march=native), so that the AVX paths of the
-# sampler run too (the plain build exercises SSE2).
+# The same API and sampler tests built for this machine's CPU (-march=native), so that the AVX
+# paths of the sampler run too (the plain build exercises SSE2).
 if(NOT THREEPOINT_SANITIZE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native THREEPOINT_HAVE_MARCH_NATIVE)
@@ -44,6 +44,17 @@ if(NOT THREEPOINT_SANITIZE)
     threepoint_test(threepoint_tests_native cpp/main.cpp cpp/test_api.cpp cpp/test_instantiate.cpp)
     target_compile_options(threepoint_tests_native PRIVATE -O2 -march=native)
     add_test(NAME cpp.api.native COMMAND threepoint_tests_native)
+  endif()
+  # and for AVX2 (32-byte vectors), which -march=native skips on a machine with AVX-512
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        THREEPOINT_CAN_RUN_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(THREEPOINT_CAN_RUN_AVX2)
+    threepoint_test(threepoint_tests_avx2 cpp/main.cpp cpp/test_api.cpp cpp/test_instantiate.cpp)
+    target_compile_options(threepoint_tests_avx2 PRIVATE -O2 -mavx2 -mfma)
+    add_test(NAME cpp.api.avx2 COMMAND threepoint_tests_avx2)
   endif()
 endif()
 

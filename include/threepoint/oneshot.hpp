@@ -74,7 +74,7 @@ namespace detail {
 template <class T, int N>
 THREEPOINT_COLD T knot_ratio_scaled(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                     T beta) noexcept {
-  const T s0 = knot_length_scaled(pm, p0, beta), s1 = knot_length_scaled(p0, p1, beta);
+  const T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta);  // each normal one as usual
   return s0 > 0 ? s1 / s0 : T(0);
 }
 }  // namespace detail

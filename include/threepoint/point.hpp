@@ -63,7 +63,7 @@ constexpr bool operator!=(const point<T, N>& a, const point<T, N>& b) noexcept {
 
 template <class T, int N>
 constexpr T dot(const point<T, N>& a, const point<T, N>& b) noexcept {
-  T s = a.v[0] * b.v[0];  // not 0 + ...: the same value, one addition fewer
+  T s = a.v[0] * b.v[0];  // not 0 + ...: one addition fewer, the same value but for a zero's sign
   for (int i = 1; i < N; ++i) s += a.v[i] * b.v[i];
   return s;
 }
