@@ -313,7 +313,7 @@ latency summarize(std::vector<std::uint64_t>& v, double nspt, double overhead) {
 }
 
 template <class T, int N>
-void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label) {
+void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label, bool report = true) {
   const std::size_t n = s.quick ? 20000 : 200000;
   const auto pts = random_points<T, N>(n, 4);
   std::vector<std::uint64_t> push_t(n), sample_t(n * 4);
@@ -359,6 +359,7 @@ void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char
   g_sink = g_sink + static_cast<double>(acc);
   sample_t.resize(ns);
   const latency p = summarize(push_t, nspt, double(overhead)), q = summarize(sample_t, nspt, double(overhead));
+  if (!report) return;
   std::printf("  %-26s %-6s %d-D   push %7.1f %7.1f %8.1f    sample %7.1f %7.1f %8.1f\n", label, tname(T{}), N, p.mean,
               p.p99, p.worst, q.mean, q.p99, q.worst);
   char buf[320];
@@ -372,6 +373,9 @@ void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char
 void streaming_all(const settings& s) {
   std::printf("\nstream, ns per call (timer overhead subtracted): mean, p99, worst\n");
   std::printf("  %-26s %-6s %-5s %26s %30s\n", "method", "scalar", "dim", "push: mean p99 worst", "sample: mean p99 worst");
+  // A first row, not reported: the first row a process measured had twice the p99 push time of
+  // the same row measured later, whatever its configuration (mean unchanged), in 3 runs of 4.
+  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::power, "process warm-up", false);
   streaming<double, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
   streaming<double, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
   streaming<float, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");

@@ -306,7 +306,9 @@ def section_stream(cpp: list[dict], machine: dict) -> str:
         return "Not run.\n"
     out = [f"`stream<T, N>`: {machine.get('stream_pushes', 200000):,} pushes of random points; after each push "
            "4 samples along the newest final segment. Each call timed alone with `rdtscp` (timer overhead "
-           "subtracted), ns per call. The worst case includes whatever the operating system did during the run "
+           "subtracted), ns per call. One row is run first and not reported: the first row a process "
+           "measured had twice the p99 push time of the same row measured later, whatever its "
+           "configuration, while its mean was unchanged. The worst case includes whatever the operating system did during the run "
            "(interrupts, preemption by other processes); p99 is the real-time figure. Targets: sample p99 < 20 ns, "
            "push p99 < 100 ns.", ""]
     rows = [[r["method"], r["scalar"], str(r["dim"]), g(r["push_mean"]), g(r["push_p99"]), g(r["push_worst"]),
