@@ -489,15 +489,15 @@ int main(int argc, char** argv) {
          ",\"per_segment\":" + std::to_string(s.per_segment) + ",\"repeats\":" + std::to_string(s.repeats) +
          ",\"stream_pushes\":" + std::to_string(s.quick ? 20000 : 200000) + "}");
   auto run = [&](const char* section) { return s.only.empty() || s.only == section; };
+  // the stream first: after the other sections (the release of their large buffers keeps the
+  // kernel busy for a while) its first rows showed twice the p99 push time
+  if (run("stream")) streaming_all(s);
   if (run("table1")) {
     table1<double, 2>(s);
     table1<double, 3>(s);
     table1<float, 2>(s);
     table1<float, 3>(s);
   }
-  // the stream before the gigabyte buffers of the batch runs, whose release keeps the kernel busy
-  // for a while afterwards (it showed as a p99 of the first stream row measured after them)
-  if (run("stream")) streaming_all(s);
   std::vector<double> dbuf;
   std::vector<float> fbuf;
   if (run("batch")) {
