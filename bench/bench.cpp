@@ -231,7 +231,10 @@ void batch(const settings& s, std::vector<T>& buffer) {
   build_s = best_of(1, [&] { c = build_curve(pts); });
   const std::size_t count = c.sample_count(s.per_segment), values = count * N;
   buffer.resize(std::max(buffer.size(), values));
-  const double stored = best_of(s.repeats, [&] { c.sample(s.per_segment, buffer.data(), values); });
+  // best of 5 at least (the bandwidth of this shared machine drifts by some 10% over seconds), the
+  // limit below as well
+  const int repeats = std::max(s.repeats, 5);
+  const double stored = best_of(repeats, [&] { c.sample(s.per_segment, buffer.data(), values); });
   // accumulate only: the same evaluation without the store
   const double summed = best_of(s.repeats, [&] {
     T acc = 0;
@@ -244,7 +247,7 @@ void batch(const settings& s, std::vector<T>& buffer) {
       }
     g_sink = g_sink + static_cast<double>(acc);
   });
-  const double nt = stream_store_seconds(buffer.data(), values, s.repeats);
+  const double nt = stream_store_seconds(buffer.data(), values, repeats);
   const double bytes = double(values) * sizeof(T);
   const double frac = nt / stored;
   std::printf("\nbatch sampling, recursive TPS (%s, %d-D): %zu points into %.0f MB (curve built in %.1f ms)\n", tname(T{}),

@@ -276,7 +276,7 @@ def section_batch(cpp: list[dict], py: list[dict]) -> str:
            "*Stored* writes every point; *accumulated* evaluates the same points and only sums them. The "
            "physical limit is a loop of the widest non-temporal (streaming) stores the target has (64 bytes with "
            "AVX-512) writing the same number of bytes into the same buffer; the fraction is the sampler's share "
-           "of that bandwidth. The sampler also reads its segments (144 bytes each for double 3-D, 6% of what it "
+           "of that bandwidth; both best of 5. The sampler also reads its segments (144 bytes each for double 3-D, 6% of what it "
            "writes at 100 points per segment), which the limit does not.", ""]
     rows = []
     for r in batch:
