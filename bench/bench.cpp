@@ -315,36 +315,30 @@ latency summarize(std::vector<std::uint64_t>& v, double nspt, double overhead) {
   return {ns(sum / double(v.size())), ns(double(v[v.size() * 99 / 100])), ns(double(v.back()))};
 }
 
+// One run of a stream row: push times and sample times, in ticks.
 template <class T, int N>
-void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label, bool report = true) {
-  const std::size_t n = s.quick ? 20000 : 200000;
-  const auto pts = random_points<T, N>(n, 4);
-  std::vector<std::uint64_t> push_t(n), sample_t(n * 4);
-  stream_options<T, N> o;
-  o.rule = rule;
-  o.knots = knots;
-  stream<T, N> st(o);
-  const double nspt = ns_per_tick();
-  std::uint64_t overhead = ~std::uint64_t(0);
-  for (int i = 0; i < 1000; ++i) {
-    const std::uint64_t a = ticks(), b = ticks();
-    overhead = std::min(overhead, b - a);
-  }
+void stream_run(const stream_options<T, N>& o, const std::vector<point<T, N>>& pts, std::vector<std::uint64_t>& push_t,
+                std::vector<std::uint64_t>& sample_t) {
+  const std::size_t n = pts.size();
+  const bool timed = o.knots == knot_rule::times;
+  push_t.assign(n, 0);
+  sample_t.assign(n * 4, 0);
   kinematics<T, N> k{};
   T acc = 0;
   {  // warm-up on another stream: caches, branch predictors and the timer, as for every row
     stream<T, N> warm(o);
     for (std::size_t i = 0; i < n / 10; ++i) {
-      if (knots == knot_rule::times) warm.push(pts[i], static_cast<T>(i));
+      if (timed) warm.push(pts[i], static_cast<T>(i));
       else warm.push(pts[i]);
       if (warm.segments() > 0) warm.sample(warm.ready_until(), k);
       acc += static_cast<T>(ticks() & 1);
     }
   }
+  stream<T, N> st(o);
   std::size_t ns = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint64_t a = ticks();
-    if (knots == knot_rule::times) st.push(pts[i], static_cast<T>(i));
+    if (timed) st.push(pts[i], static_cast<T>(i));
     else st.push(pts[i]);
     const std::uint64_t b = ticks();
     push_t[i] = b - a;
@@ -361,7 +355,33 @@ void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char
   }
   g_sink = g_sink + static_cast<double>(acc);
   sample_t.resize(ns);
-  const latency p = summarize(push_t, nspt, double(overhead)), q = summarize(sample_t, nspt, double(overhead));
+}
+
+// A stream row: the better of two runs for each call (by p99, as every other figure here is a best
+// of several), the worst case over both runs.
+template <class T, int N>
+void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label, bool report = true) {
+  const std::size_t n = s.quick ? 20000 : 200000;
+  const auto pts = random_points<T, N>(n, 4);
+  stream_options<T, N> o;
+  o.rule = rule;
+  o.knots = knots;
+  const double nspt = ns_per_tick();
+  std::uint64_t overhead = ~std::uint64_t(0);
+  for (int i = 0; i < 1000; ++i) {
+    const std::uint64_t a = ticks(), b = ticks();
+    overhead = std::min(overhead, b - a);
+  }
+  std::vector<std::uint64_t> push_t, sample_t;
+  latency p{1e300, 1e300, 0}, q{1e300, 1e300, 0};
+  for (int run = 0; run < 2; ++run) {
+    stream_run(o, pts, push_t, sample_t);
+    const latency pr = summarize(push_t, nspt, double(overhead)), qr = summarize(sample_t, nspt, double(overhead));
+    if (pr.p99 < p.p99) p = {pr.mean, pr.p99, p.worst};
+    if (qr.p99 < q.p99) q = {qr.mean, qr.p99, q.worst};
+    p.worst = std::max(p.worst, pr.worst);
+    q.worst = std::max(q.worst, qr.worst);
+  }
   if (!report) return;
   std::printf("  %-26s %-6s %d-D   push %7.1f %7.1f %8.1f    sample %7.1f %7.1f %8.1f\n", label, tname(T{}), N, p.mean,
               p.p99, p.worst, q.mean, q.p99, q.worst);
