@@ -253,7 +253,10 @@ def section_table1(cpp: list[dict], machine: dict) -> str:
            "alpha = beta = 0.5, every point computed from its 3 or 4 control points alone (the `*_at` "
            "functions of `oneshot.hpp`: no per-segment precomputation; the segment index is hidden from the compiler "
            "for every point, so nothing computed from the control points is kept from one point to the next), every "
-           f"coordinate summed so that nothing is optimised away; best of {machine.get('repeats', 3)}. The paper used an Intel Core i7-6700 at 3.4 GHz and gcc 5.4.0.",
+           f"coordinate summed so that nothing is optimised away; best of {machine.get('repeats', 3)}. "
+           "Per point, recursive TPS takes one division and two square roots (s_r / s_(r-1) = (|D_r|^2 / "
+           "|D_(r-1)|^2)^(1/4)), centripetal CR four divisions and six square roots (three knot intervals and "
+           "the Barry-Goldman weights); the uniform variants take none. The paper used an Intel Core i7-6700 at 3.4 GHz and gcc 5.4.0.",
            "", "Time relative to centripetal CR, beside the paper's Table 1:", ""]
     hdr = ["method", "paper (s)", "paper"] + [f"{s} {d}-D" for s, d in CONFIGS]
     rows = []
@@ -467,8 +470,9 @@ def write_md(path: Path, cpp, py, js, targets: Targets, args, png: Path) -> None
         "",
         f"Written by `bench/report.py` from one run of `bench/run.sh`{' --quick' if quick else ''} (`make bench`) "
         f"on {when}, commit {git_commit()}. Do not edit by hand: rerun `make bench`. The figures of this run are in "
-        "`bench/results/*.json`. Timings on a shared 2-core virtual machine vary by some 10% between runs; "
-        "every target below is a ratio measured within this one run.",
+        "`bench/results/*.json`. Timings on a shared 2-core virtual machine vary between runs, by some 10%, "
+        "and by up to twice when the host is busy (a whole distribution shifts for seconds); every target "
+        "below but the stream's is a ratio measured within this one run, so that it depends less on that.",
         "",
         f"![benchmarks]({rel_png})",
         "",
