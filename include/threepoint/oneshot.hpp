@@ -109,8 +109,6 @@ point<T, N> catmull_rom_at(const point<T, N>& pm, const point<T, N>& p0, const p
   return detail::hermite_point(p0, p1 - p0, alpha * (p1 - pm), alpha * (p2 - p0), u);
 }
 
-// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
-// scaled to the segment; w = v / s_r in [0, 1].
 namespace detail {
 // A coincident neighbour (s0 or s2 zero): that side as under `extend`.
 template <class T, int N>
@@ -124,6 +122,8 @@ THREEPOINT_COLD point<T, N> catmull_rom_recursive_coincident(const point<T, N>& 
 }
 }  // namespace detail
 
+// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
+// scaled to the segment; w = v / s_r in [0, 1].
 template <class T, int N>
 inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                             const point<T, N>& p2, T w, T beta) noexcept {
