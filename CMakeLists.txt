@@ -24,6 +24,9 @@ include(GNUInstallDirs)
 add_library(threepoint INTERFACE)
 add_library(threepoint::threepoint ALIAS threepoint)
 target_compile_features(threepoint INTERFACE cxx_std_17)
+# curve::sample_parallel starts std::threads
+find_package(Threads REQUIRED)
+target_link_libraries(threepoint INTERFACE Threads::Threads)
 target_include_directories(threepoint INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

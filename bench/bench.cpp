@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #if defined(__x86_64__) || defined(_M_X64)
@@ -214,6 +215,22 @@ double stream_store_seconds(T* out, std::size_t count, int repeats) {
   });
 }
 
+// The same on `threads` threads, each writing its own contiguous share (the machine's limit for
+// curve::sample_parallel; one core's stores alone do not reach the memory's bandwidth).
+template <class T>
+double stream_store_seconds_threads(T* out, std::size_t count, int repeats, unsigned threads) {
+  return best_of(repeats, [&] {
+    std::vector<std::thread> pool;
+    auto share = [&](unsigned j) {
+      const std::size_t b = count * j / threads, e = count * (j + 1) / threads;
+      stream_store_seconds(out + b, e - b, 1);
+    };
+    for (unsigned j = 1; j < threads; ++j) pool.emplace_back(share, j);
+    share(0);
+    for (auto& t : pool) t.join();
+  });
+}
+
 template <class T, int N>
 curve<T, N> build_curve(const std::vector<point<T, N>>& pts) {
   spline<T, N> g;
@@ -248,20 +265,29 @@ void batch(const settings& s, std::vector<T>& buffer) {
     g_sink = g_sink + static_cast<double>(acc);
   });
   const double nt = stream_store_seconds(buffer.data(), values, repeats);
+  // sample_parallel on every core, against streaming stores on as many threads
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const double par = best_of(repeats, [&] { c.sample_parallel(s.per_segment, buffer.data(), values, 0, threads); });
+  const double nt_par = stream_store_seconds_threads(buffer.data(), values, repeats, threads);
   const double bytes = double(values) * sizeof(T);
-  const double frac = nt / stored;
+  const double frac = nt / stored, frac_par = nt_par / par;
   std::printf("\nbatch sampling, recursive TPS (%s, %d-D): %zu points into %.0f MB (curve built in %.1f ms)\n", tname(T{}),
               N, count, bytes / 1e6, build_s * 1e3);
   std::printf("  stored      %8.3f ns/point  %7.2f GB/s\n", stored / count * 1e9, bytes / stored / 1e9);
   std::printf("  accumulated %8.3f ns/point\n", summed / count * 1e9);
   std::printf("  streaming store of the same bytes: %7.2f GB/s -> sampler at %.0f%% of it (target 80%%: %s)\n",
               bytes / nt / 1e9, 100 * frac, frac >= 0.8 ? "MET" : "NOT MET");
-  char buf[320];
+  std::printf("  sample_parallel, %u threads: %8.3f ns/point  %7.2f GB/s; streaming stores on %u threads: %7.2f GB/s"
+              " -> %.0f%% of it\n", threads, par / count * 1e9, bytes / par / 1e9, threads, bytes / nt_par / 1e9,
+              100 * frac_par);
+  char buf[512];
   std::snprintf(buf, sizeof buf,
                 "{\"kind\":\"batch\",\"scalar\":\"%s\",\"dim\":%d,\"points\":%zu,\"stored_ns_per_point\":%.6g,"
-                "\"accumulated_ns_per_point\":%.6g,\"stored_gbps\":%.6g,\"stream_store_gbps\":%.6g,\"fraction\":%.6g}",
+                "\"accumulated_ns_per_point\":%.6g,\"stored_gbps\":%.6g,\"stream_store_gbps\":%.6g,\"fraction\":%.6g,"
+                "\"threads\":%u,\"parallel_ns_per_point\":%.6g,\"parallel_gbps\":%.6g,\"parallel_stream_store_gbps\":%.6g,"
+                "\"parallel_fraction\":%.6g}",
                 tname(T{}), N, count, stored / count * 1e9, summed / count * 1e9, bytes / stored / 1e9, bytes / nt / 1e9,
-                frac);
+                frac, threads, par / count * 1e9, bytes / par / 1e9, bytes / nt_par / 1e9, frac_par);
   record(buf);
 }
 
@@ -410,10 +436,11 @@ void streaming_all(const settings& s) {
 }
 
 // ---- 5. one batch sampling run on given points, for bench/peers.py ---------------------------------
-// --sample-only METHOD PER DIM FILE [REPEATS]: the control points are FILE's float64 values (row-major,
-// DIM per point); prints one JSON object with the best time of curve::sample into a reused buffer.
+// --sample-only METHOD PER DIM FILE [REPEATS [WORKERS]]: the control points are FILE's float64 values
+// (row-major, DIM per point); prints one JSON object with the best time of curve::sample (WORKERS 1,
+// the default) or curve::sample_parallel on WORKERS threads (0: one per core) into a reused buffer.
 template <int N>
-int sample_only(const std::string& m, std::size_t per, const std::string& file, int repeats) {
+int sample_only(const std::string& m, std::size_t per, const std::string& file, int repeats, unsigned workers) {
   std::ifstream f(file, std::ios::binary);
   f.seekg(0, std::ios::end);
   const std::size_t bytes = static_cast<std::size_t>(f.tellg());
@@ -446,19 +473,24 @@ int sample_only(const std::string& m, std::size_t per, const std::string& file, 
   const double build_s = best_of(repeats, [&] { c = g.build(); });
   const std::size_t count = c.sample_count(per), values = count * N;
   std::vector<double> out(values);
-  const double t = best_of(repeats, [&] { c.sample(per, out.data(), values); });
+  auto sample = [&](double* o) {
+    if (workers == 1) return c.sample(per, o, values);
+    return c.sample_parallel(per, o, values, 0, workers);
+  };
+  const double t = best_of(repeats, [&] { sample(out.data()); });
   // the same into a new, uninitialised buffer each time (what an API that returns a new array pays)
   const double fresh = best_of(repeats, [&] {
     std::unique_ptr<double[]> b(new double[values]);
-    c.sample(per, b.get(), values);
+    sample(b.get());
     g_sink = g_sink + b[values - 1];
   });
   double check = 0;  // a checksum, so that the caller can see the same curve was sampled
   for (std::size_t i = 0; i < values; ++i) check += out[i];
   std::printf("{\"kind\":\"sample_only\",\"method\":\"%s\",\"points\":%zu,\"per_segment\":%zu,\"dim\":%d,"
               "\"samples\":%zu,\"build_ms\":%.6g,\"sample_ms\":%.6g,\"ns_per_point\":%.6g,\"fresh_buffer_ms\":%.6g,"
-              "\"checksum\":%.17g}\n",
-              m.c_str(), pts.size(), per, N, count, build_s * 1e3, t * 1e3, t / double(count) * 1e9, fresh * 1e3, check);
+              "\"workers\":%u,\"checksum\":%.17g}\n",
+              m.c_str(), pts.size(), per, N, count, build_s * 1e3, t * 1e3, t / double(count) * 1e9, fresh * 1e3, workers,
+              check);
   return 0;
 }
 
@@ -478,9 +510,10 @@ int main(int argc, char** argv) {
     const std::string m = argv[2], file = argv[5];
     const std::size_t per = std::strtoul(argv[3], nullptr, 10);
     const int dim = std::atoi(argv[4]), repeats = argc > 6 ? std::atoi(argv[6]) : 5;
-    if (per == 0 || repeats < 1) return 2;
-    if (dim == 2) return sample_only<2>(m, per, file, repeats);
-    if (dim == 3) return sample_only<3>(m, per, file, repeats);
+    const long workers = argc > 7 ? std::atol(argv[7]) : 1;
+    if (per == 0 || repeats < 1 || workers < 0 || workers > 1024) return 2;
+    if (dim == 2) return sample_only<2>(m, per, file, repeats, unsigned(workers));
+    if (dim == 3) return sample_only<3>(m, per, file, repeats, unsigned(workers));
     std::fprintf(stderr, "threepoint_bench: --sample-only supports DIM 2 or 3\n");
     return 2;
   }
@@ -500,7 +533,7 @@ int main(int argc, char** argv) {
       }
     } else {
       std::fprintf(stderr, "usage: threepoint_bench [--quick] [--json FILE] [--only table1|stream|batch|growth]\n"
-                           "       threepoint_bench --sample-only METHOD PER DIM POINTS.f64 [REPEATS]\n");
+                           "       threepoint_bench --sample-only METHOD PER DIM POINTS.f64 [REPEATS [WORKERS]]\n");
       return 2;
     }
   }

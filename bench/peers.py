@@ -8,7 +8,8 @@ segment at w = i/100 plus the end point, the Catmull-Rom variants uniform (alpha
 centripetal (beta = 0.5), all with the `extend` end condition (docs/math.md sect. 1).
 
 * ours:    tp.CatmullRomSpline(points, alpha=0.5 | beta=0.5).sample(100), and tp.ThreePointSpline
-           (beta=0.5) for reference;
+           (beta=0.5) for reference; sample() as it comes (every core for an output this large) and
+           with workers=1 (one thread);
 * scipy:   numpy-vectorised Catmull-Rom tangents + scipy.interpolate.CubicHermiteSpline, one
            vectorised call at the same parameters;
 * splines: splines.CatmullRom (its uniform grid, or alpha=0.5 for centripetal) with the extend
@@ -134,23 +135,31 @@ def rel_diff(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)) / np.max(np.abs(p)))
 
 
-def cpp_sample_only(exe: str, method: str, per: int, points_file: Path, repeats: int) -> dict:
-    out = subprocess.run([exe, "--sample-only", method, str(per), str(DIM), str(points_file), str(repeats)],
+def cpp_sample_only(exe: str, method: str, per: int, points_file: Path, repeats: int, workers: int) -> dict:
+    out = subprocess.run([exe, "--sample-only", method, str(per), str(DIM), str(points_file), str(repeats), str(workers)],
                          check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
-def sample_into(c, per: int, ref: np.ndarray, repeats: int) -> float | None:
-    """Best time of c.sample(per, out=buf) into one reused array (no allocation; checked against ref,
-    the result of sample()), or None where the API has no out=."""
+def sample_into(c, per: int, ref: np.ndarray, repeats: int, **kw) -> float | None:
+    """Best time of c.sample(per, out=buf, **kw) into one reused array (no allocation; checked against
+    ref, the result of sample()), or None where the API has no out=."""
     buf = np.full_like(ref, np.nan)
     try:
-        c.sample(per, out=buf)
+        c.sample(per, out=buf, **kw)
     except TypeError:
         return None
     if not np.array_equal(buf, ref):
         raise AssertionError("sample(out=) differs from sample()")
-    return best_of(repeats, lambda: c.sample(per, out=buf))[0]
+    return best_of(repeats, lambda: c.sample(per, out=buf, **kw))[0]
+
+
+def one_thread(c, per: int, ref: np.ndarray, repeats: int) -> float:
+    """Best time of c.sample(per, workers=1), checked to be ref bit for bit."""
+    t, out = best_of(repeats, lambda: c.sample(per, workers=1))
+    if not np.array_equal(out, ref):
+        raise AssertionError("sample(workers=1) differs from sample()")
+    return t
 
 
 def versions() -> dict:
@@ -184,23 +193,27 @@ def main() -> int:
     samples = (n - 1) * per + 1
     rows: list[dict] = []
     ver = versions()
-    rows.append({"kind": "python_machine", **ver, "platform": platform.platform()})
+    rows.append({"kind": "python_machine", **ver, "platform": platform.platform(), "cores": os.cpu_count()})
     rows.append({"kind": "workload", "points": n, "per_segment": per, "dim": DIM, "samples": samples, "seed": SEED,
                  "scalar": "double", "range": [-100, 100], "points_file": os.path.relpath(a.points, ROOT)})
     log(f"  workload: {n} control points x {per} per segment, {DIM}-D double ({samples} samples), seed {SEED}")
     log("  versions: " + ", ".join(f"{k} {v}" for k, v in ver.items()))
 
     def add(lang_impl: str, variant: str, build_s: float, eval_s: float, total_s: float, diff, note: str = "",
-            out_s: float | None = None):
+            out_s: float | None = None, one_s: float | None = None, one_out_s: float | None = None):
         row = {"kind": "peer", "lang": "python", "impl": lang_impl, "variant": variant, "points": n,
                "per_segment": per, "samples": samples, "build_ms": build_s * 1e3, "eval_ms": eval_s * 1e3,
                "eval_out_ms": None if out_s is None else out_s * 1e3,
                "total_ms": total_s * 1e3, "ns_per_point": total_s / samples * 1e9,
                "max_rel_diff": diff, "agrees": None if diff is None else bool(diff <= TOLERANCE),
-               "compared": "all segments (same extend end tangents)" if diff is not None else "", "note": note}
+               "compared": "all segments (same extend end tangents)" if diff is not None else "", "note": note,
+            "one_thread_eval_ms": None if one_s is None else one_s * 1e3,
+            "one_thread_eval_out_ms": None if one_out_s is None else one_out_s * 1e3}
         rows.append(row)
         agree = "" if diff is None else f"  diff {diff:.1e} ({'ok' if diff <= TOLERANCE else 'DIFFERS'})"
         into = "" if out_s is None else f"  sample(out=) {out_s*1e3:.2f} ms"
+        if one_s is not None:
+            into += f"  one thread: sample() {one_s*1e3:.2f} ms, sample(out=) {one_out_s*1e3:.2f} ms"
         log(f"  {lang_impl:<10} {variant:<15} build {build_s*1e3:9.2f} ms  eval {eval_s*1e3:10.2f} ms  "
             f"total {total_s*1e3:10.2f} ms{agree}{into}")
 
@@ -212,7 +225,10 @@ def main() -> int:
         t, _ = best_of(reps_fast, lambda: ours(p, variant, per).sample(per))
         reference[variant] = out
         o = sample_into(c, per, out, reps_fast)
-        add("threepoint", variant, b, e, t, None, "sample() returns a new array; sample(out=) writes into a reused one", o)
+        e1 = one_thread(c, per, out, reps_fast)
+        o1 = sample_into(c, per, out, reps_fast, workers=1)
+        add("threepoint", variant, b, e, t, None, "sample() returns a new array; sample(out=) writes into a reused one; "
+            f"both on every core ({os.cpu_count()}) for an output this large, and on one with workers=1", o, e1, o1)
     for variant in VARIANTS:
         b, (sp, knots) = best_of(reps_scipy, lambda: scipy_build(p, variant))
         e, out = best_of(reps_scipy, lambda: sp(sample_parameters(knots, per)))
@@ -230,27 +246,34 @@ def main() -> int:
     # the same work in C++ (threepoint_bench --sample-only on the same points) against Python sample()
     # The same work as the C++ batch sampler (which writes into a reused buffer) is sample(out=); where
     # the API has no out=, sample(). sample() with its new array is shown beside it.
-    def versus_cpp(label: str, variant: str, pts_file: Path, new_s: float, out_s, count: int, reps: int):
+    def versus_cpp(label: str, variant: str, pts_file: Path, new_s: float, out_s, count: int, reps: int,
+                   workers: int):
         method = {"recursive TPS": "recursive-tps"}.get(variant) or VARIANTS[variant][2]
-        cpp = cpp_sample_only(a.cpp_bench, method, per, pts_file, reps)
+        cpp = cpp_sample_only(a.cpp_bench, method, per, pts_file, reps, workers)
         py_s = new_s if out_s is None else out_s
         py_ns = py_s / count * 1e9
         ratio = py_ns / cpp["ns_per_point"]
         rows.append({"kind": "python_vs_cpp", "workload": label, "variant": variant, "points": cpp["points"],
                      "per_segment": per, "dim": DIM, "samples": count, "python_call": "sample()" if out_s is None
-                     else "sample(out=)", "python_ns_per_point": py_ns, "python_new_array_ns_per_point":
+                     else "sample(out=)", "threads": "every core" if workers == 0 else workers,
+                     "python_ns_per_point": py_ns, "python_new_array_ns_per_point":
                      new_s / count * 1e9, "cpp_ns_per_point": cpp["ns_per_point"], "cpp_fresh_buffer_ns_per_point":
                      cpp["fresh_buffer_ms"] * 1e6 / count, "ratio": ratio, "met": bool(ratio <= 1.5)})
-        log(f"  Python vs C++ {label:<14} {variant:<15} {rows[-1]['python_call']:<12} {py_ns:7.3f} ns/point"
+        log(f"  Python vs C++ {label:<14} {variant:<15} {'one thread' if workers else 'every core':<10} "
+            f"{rows[-1]['python_call']:<12} {py_ns:7.3f} ns/point"
             f" (new array {new_s / count * 1e9:.3f})  C++ {cpp['ns_per_point']:7.3f}"
             f"  -> {ratio:.2f}x (target <= 1.5x: {'MET' if ratio <= 1.5 else 'NOT MET'})")
 
     if not Path(a.cpp_bench).exists():
         log(f"  {a.cpp_bench} not found: no comparison with C++")
     else:
+        # one thread against curve::sample, every core against curve::sample_parallel
         for row in [r for r in rows if r["kind"] == "peer" and r["impl"] == "threepoint"]:
+            out_1 = None if row["one_thread_eval_out_ms"] is None else row["one_thread_eval_out_ms"] / 1e3
+            versus_cpp("peers workload", row["variant"], a.points, row["one_thread_eval_ms"] / 1e3, out_1, samples,
+                       reps_fast, 1)
             out_s = None if row["eval_out_ms"] is None else row["eval_out_ms"] / 1e3
-            versus_cpp("peers workload", row["variant"], a.points, row["eval_ms"] / 1e3, out_s, samples, reps_fast)
+            versus_cpp("peers workload", row["variant"], a.points, row["eval_ms"] / 1e3, out_s, samples, reps_fast, 0)
         if not a.quick:  # the paper's size: 1,000,000 control points, as the C++ batch sampler
             big_n = 1000000
             big = control_points(big_n, SEED + 1)
@@ -258,10 +281,10 @@ def main() -> int:
             big.astype("<f8").tofile(big_file)
             log(f"  Table 1 size: {big_n} control points x {per} (2.4 GB of output) ...")
             c = ours(big, "recursive TPS", per)
-            e, buf = best_of(3, lambda: c.sample(per))
-            o = sample_into(c, per, buf, 3)
+            e, buf = best_of(3, lambda: c.sample(per, workers=1))
+            o = sample_into(c, per, buf, 3, workers=1)
             del c, buf
-            versus_cpp("Table 1 size", "recursive TPS", big_file, e, o, (big_n - 1) * per + 1, 3)
+            versus_cpp("Table 1 size", "recursive TPS", big_file, e, o, (big_n - 1) * per + 1, 3, 1)
             big_file.unlink()
 
     if a.json:

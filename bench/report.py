@@ -160,19 +160,26 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
     vs = kind(py, "python_vs_cpp")
     if vs:
         t.add("Python sample() within 1.5x of the C++ batch sampler, same work (`sample(out=)` into a reused array, "
-              "as the C++ sampler)",
-              ", ".join(f"{r['variant']} ({r['workload']}) {r['ratio']:.2f}x" for r in vs), all(r["met"] for r in vs))
+              "as the C++ sampler; one thread against `curve::sample`, every core against `curve::sample_parallel`)",
+              ", ".join(f"{r['variant']} ({r['workload']}, {threads(r)}) {r['ratio']:.2f}x" for r in vs),
+              all(r["met"] for r in vs))
     peers = peer_rows(py)
     vals = [(v, peers[("scipy", v)]["eval_ms"] / peers[("threepoint", v)]["eval_ms"]) for v in CR_VARIANTS
             if ("scipy", v) in peers and ("threepoint", v) in peers]
     if vals:
         measured = ", ".join(f"{v} {x:.1f}x" for v, x in vals)
-        floor = store_floor_ns(cpp, py)
-        if floor and not all(x >= 20 for _, x in vals):
-            need = min(peers[("scipy", v)]["eval_ms"] for v, _ in vals) * 1e6 / peers[("scipy", vals[0][0])]["samples"] / 20
-            measured += (f" (20x needs at most {g(need)} ns per point; streaming stores alone take {g(floor)} ns per "
-                         "point for this output on one core of this machine)")
-        t.add("Python sample() >= 20x faster than scipy, same workload (both return a new array)",
+        # beside it, sample(workers=1): our speed on one core, as scipy runs
+        single = [(v, peers[("scipy", v)]["eval_ms"] / peers[("threepoint", v)]["one_thread_eval_ms"]) for v, _ in vals
+                  if peers[("threepoint", v)].get("one_thread_eval_ms")]
+        if single:
+            measured += "; on one thread (`workers=1`): " + ", ".join(f"{v} {x:.1f}x" for v, x in single)
+            floor = store_floor_ns(cpp, py)
+            if floor and not all(x >= 20 for _, x in single):
+                need = min(peers[("scipy", v)]["eval_ms"] for v, _ in vals) * 1e6 / peers[("scipy", vals[0][0])]["samples"] / 20
+                measured += (f" (20x on one thread needs at most {g(need)} ns per point; one core's streaming stores "
+                             f"alone take {g(floor)} ns per point for this output)")
+        t.add(f"Python sample() >= 20x faster than scipy, same workload (both return a new array; sample() uses every "
+              f"core ({(one(py, 'python_machine') or {}).get('cores', '?')}) for an output this large, scipy one)",
               measured, all(x >= 20 for _, x in vals))
     jpeers = peer_rows(js)
     for impl, need in (("curve-interpolator", 10), ("three.js", 30)):
@@ -201,6 +208,12 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
               f"slope {slope:.2f} (over all sizes from {growth[0]['points']:,}: {growth_slope(growth):.2f})",
               slope <= 1.15)
     return t
+
+
+def threads(r: dict) -> str:
+    """The threads of a python_vs_cpp row (rows from before sample_parallel ran on one)."""
+    n = r.get("threads", 1)
+    return "one thread" if n == 1 else f"{n}" if isinstance(n, str) else f"{n} threads"
 
 
 def store_floor_ns(cpp: list[dict], py: list[dict]) -> float | None:
@@ -291,6 +304,17 @@ def section_batch(cpp: list[dict], py: list[dict]) -> str:
     out.append(table(["scalar, dim", "samples", "MB written", "stored ns/point", "points/s", "GB/s",
                       "accumulated ns/point", "points/s", "streaming store GB/s", "sampler / streaming store",
                       "target (>= 80%, 3-D)"], rows))
+    par = [r for r in batch if r.get("parallel_ns_per_point")]
+    if par:
+        out += ["", f"One core's stores do not reach the memory's bandwidth on this machine. `curve::sample_parallel` "
+                f"splits the same work into contiguous runs of segments, one per core ({par[0]['threads']} here), "
+                "against streaming stores on as many threads (each writing its own share), in the same run:", ""]
+        out.append(table(["scalar, dim", "threads", "ns/point", "points/s", "GB/s", "streaming stores GB/s",
+                          "sampler / streaming stores", "speed-up over one thread"],
+                         [[f"{r['scalar']} {r['dim']}-D", str(r["threads"]), g(r["parallel_ns_per_point"]),
+                           rate(r["parallel_ns_per_point"]), g(r["parallel_gbps"]), g(r["parallel_stream_store_gbps"]),
+                           f"{100 * r['parallel_fraction']:.0f}%",
+                           f"{r['stored_ns_per_point'] / r['parallel_ns_per_point']:.2f}x"] for r in par], "lrrrrrrr"))
     vs = [r for r in kind(py, "python_vs_cpp") if r["workload"] == "peers workload"]
     if vs:
         cr = next((r for r in vs if r["variant"] == "centripetal CR"), None)
@@ -335,6 +359,10 @@ def peers_table(rows: list[dict], lang: str) -> str:
                     g(r["eval_ms"] * 1e6 / r["samples"]), g(r["total_ms"]),
                     "1" if mine else (f"{r['eval_ms'] / o['eval_ms']:.1f}x" if o else "-"),
                     "1" if mine else (f"{r['total_ms'] / o['total_ms']:.1f}x" if o else "-"), agree])
+        if mine and r.get("one_thread_eval_ms"):  # the same call on one thread, for comparison
+            e1 = r["one_thread_eval_ms"]
+            out.append(["threepoint, `workers=1`", r["variant"], g(r["build_ms"]), g(e1), g(e1 * 1e6 / r["samples"]),
+                        g(r["build_ms"] + e1), f"{e1 / r['eval_ms']:.1f}x", "-", "(ours, the same values)"])
     return table(["implementation", "variant", "build ms", "sample ms", "sample ns/point", "build + sample ms",
                   f"time / ours ({lang}), sampling", "time / ours, build + sample", "agreement with ours"], out,
                  "llrrrrrrl")
@@ -369,13 +397,14 @@ def section_peers(py: list[dict], js: list[dict]) -> str:
                 "Python is `sample(out=buf)`; the target is judged on it. `sample()`, which returns a new array, "
                 "is shown beside it, as is C++ sampling into a new uninitialised buffer each time (for large "
                 "outputs the fresh pages cost more than the sampling):", ""]
-        out.append(table(["workload", "variant", "control points", "Python call", "Python ns/point",
+        out.append(table(["workload", "variant", "control points", "threads", "Python call", "Python ns/point",
                           "Python sample(), new array", "C++ ns/point", "C++, new buffer", "Python / C++",
                           "target (<= 1.5x)"],
-                         [[r["workload"], r["variant"], f"{r['points']:,}", f"`{r.get('python_call', 'sample()')}`",
+                         [[r["workload"], r["variant"], f"{r['points']:,}", threads(r),
+                           f"`{r.get('python_call', 'sample()')}`",
                            g(r["python_ns_per_point"]), g(r.get("python_new_array_ns_per_point")),
                            g(r["cpp_ns_per_point"]), g(r["cpp_fresh_buffer_ns_per_point"]), f"{r['ratio']:.2f}x",
-                           status(r["met"])] for r in vs], "llrlrrrrrc"))
+                           status(r["met"])] for r in vs], "llrllrrrrrc"))
         out.append("")
     j = kind(js, "peer")
     if j:
@@ -429,7 +458,9 @@ def headline(cpp: list[dict], py: list[dict], js: list[dict]) -> list[str]:
         b = batch[("double", 3)]
         lines.append(f"Batch sampling (double 3-D, 100 M points): {g(b['stored_ns_per_point'])} ns per point stored, "
                      f"{g(b['stored_gbps'])} GB/s, {100 * b['fraction']:.0f}% of the streaming-store bandwidth "
-                     f"({g(b['stream_store_gbps'])} GB/s).")
+                     f"({g(b['stream_store_gbps'])} GB/s)" + (
+                         f"; on {b['threads']} threads (`sample_parallel`) {g(b['parallel_ns_per_point'])} ns per point, "
+                         f"{g(b['parallel_gbps'])} GB/s." if b.get("parallel_ns_per_point") else "."))
     stream = kind(cpp, "stream")
     if stream:
         lines.append(f"Stream: sample p99 at most {g(max(r['sample_p99'] for r in stream))} ns, push p99 at most "

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "bounds.hpp"
@@ -125,19 +126,43 @@ class curve {
   // then the end point; written row-major (point after point, N values each) into out, which must
   // hold sample_count(per_segment) * N values. derivative 0, 1 or 2. No allocation.
   status sample(std::size_t per_segment, T* out, std::size_t out_size, int derivative = 0) const noexcept {
-    if (segments_.empty()) return status::too_few_points;
-    if (per_segment == 0 || derivative < 0 || derivative > 2) return status::bad_parameter;
-    if (out == nullptr || out_size < sample_count(per_segment) * std::size_t(N)) return status::size_mismatch;
-    const T step = T(1) / static_cast<T>(per_segment);
-#if defined(__SSE2__)
-    if (sample_count(per_segment) * N * sizeof(T) >= streaming_store_bytes && sizeof(T) <= 8) {
-      sample_streaming(per_segment, step, derivative, out);
-    } else
+    const status s = check_sample(per_segment, out, out_size, derivative);
+    if (s != status::ok) return s;
+    sample_part(0, segments_.size(), per_segment, derivative, out, streams(per_segment));
+    sample_last(per_segment, derivative, out);
+    return status::ok;
+  }
+
+  // sample() on up to `workers` threads (0: one per hardware thread), each writing one contiguous
+  // run of segments, for batch work where one core's stores are slower than the memory. It starts
+  // threads, so it is not for the real-time path (sample() is). An output under 4 MiB per thread
+  // is not split; if a thread cannot be started its share runs on the calling thread. The values
+  // are the same as sample()'s, bit for bit.
+  status sample_parallel(std::size_t per_segment, T* out, std::size_t out_size, int derivative = 0,
+                         unsigned workers = 0) const noexcept {
+    const status s = check_sample(per_segment, out, out_size, derivative);
+    if (s != status::ok) return s;
+    if (workers == 0) workers = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t bytes = sample_count(per_segment) * N * sizeof(T);
+    const std::size_t parts = std::min({std::size_t(workers), std::max<std::size_t>(1, bytes / parallel_part_bytes),
+                                        segments_.size(), max_parallel_parts});
+    const bool stream = streams(per_segment);
+    std::thread threads[max_parallel_parts];
+    std::size_t started = 0;
+    // part j: segments [j n / parts, (j + 1) n / parts); part 0 on the calling thread
+    auto part = [&](std::size_t j) {
+      sample_part(j * segments_.size() / parts, (j + 1) * segments_.size() / parts, per_segment, derivative, out, stream);
+    };
+#if defined(__cpp_exceptions)
+    try {
+      for (; started + 1 < parts; ++started) threads[started] = std::thread(part, started + 1);
+    } catch (...) {  // no thread for the remaining parts: they run here
+    }
 #endif
-      for (std::size_t r = 0; r < segments_.size(); ++r)
-        sample_segment(segments_[r], 0, per_segment, step, derivative, out + r * per_segment * N);
-    const point_type last = segments_[last_].derivative_at(segments_[last_].skipped() ? T(0) : T(1), derivative);
-    detail::store_point(last, out + segments_.size() * per_segment * N);
+    part(0);
+    for (std::size_t j = started + 1; j < parts; ++j) part(j);
+    for (std::size_t j = 0; j < started; ++j) threads[j].join();
+    sample_last(per_segment, derivative, out);
     return status::ok;
   }
 
@@ -177,8 +202,46 @@ class curve {
   // benchmark machine plain stores beyond L2 ran at 10 GB/s, streaming stores at 24 GB/s from 4 MB on.
   static constexpr std::size_t streaming_store_bytes = std::size_t(8) << 20;
 
+  // sample_parallel(): at least this much output per thread, and at most this many threads
+  static constexpr std::size_t parallel_part_bytes = std::size_t(4) << 20, max_parallel_parts = 64;
+
+  status check_sample(std::size_t per_segment, const T* out, std::size_t out_size, int derivative) const noexcept {
+    if (segments_.empty()) return status::too_few_points;
+    if (per_segment == 0 || derivative < 0 || derivative > 2) return status::bad_parameter;
+    if (out == nullptr || out_size < sample_count(per_segment) * std::size_t(N)) return status::size_mismatch;
+    return status::ok;
+  }
+  // whether the whole output is large enough for streaming stores
+  bool streams(std::size_t per_segment) const noexcept {
 #if defined(__SSE2__)
-  void sample_streaming(std::size_t per_segment, T step, int derivative, T* out) const noexcept {
+    return sizeof(T) <= 8 && sample_count(per_segment) * N * sizeof(T) >= streaming_store_bytes;
+#else
+    (void)per_segment;
+    return false;
+#endif
+  }
+  // The rows of segments [first, last) into out, the start of the whole output.
+  void sample_part(std::size_t first, std::size_t last, std::size_t per_segment, int derivative, T* out,
+                   bool stream) const noexcept {
+    const T step = T(1) / static_cast<T>(per_segment);
+#if defined(__SSE2__)
+    if (stream) return sample_streaming(first, last, per_segment, step, derivative, out + first * per_segment * N);
+#else
+    (void)stream;
+#endif
+    for (std::size_t r = first; r < last; ++r)
+      sample_segment(segments_[r], 0, per_segment, step, derivative, out + r * per_segment * N);
+  }
+  // The end point, the row after the segments' rows.
+  void sample_last(std::size_t per_segment, int derivative, T* out) const noexcept {
+    const point_type last = segments_[last_].derivative_at(segments_[last_].skipped() ? T(0) : T(1), derivative);
+    detail::store_point(last, out + segments_.size() * per_segment * N);
+  }
+
+#if defined(__SSE2__)
+  // Segments [first, last) into out (their first row).
+  void sample_streaming(std::size_t first, std::size_t last, std::size_t per_segment, T step, int derivative,
+                        T* out) const noexcept {
     // values per tile, per cache line; the tile is emptied after every segment (or every tile of a
     // long segment), so that computing and streaming alternate finely and overlap in the core
     constexpr std::size_t cap = 4096 / sizeof(T), line = 64 / sizeof(T);
@@ -190,8 +253,9 @@ class curve {
     std::size_t head = reinterpret_cast<std::uintptr_t>(out) % sizeof(T) != 0
                            ? std::size_t(-1)  // not even T-aligned: plain stores throughout
                            : ((64 - reinterpret_cast<std::uintptr_t>(out) % 64) % 64) / sizeof(T);
-    for (const segment_type& s : segments_)
+    for (std::size_t r = first; r < last; ++r)
       for (std::size_t i0 = 0; i0 < per_segment;) {
+        const segment_type& s = segments_[r];
         const std::size_t k = std::min(per_segment - i0, (cap - fill) / N);  // fill < line here
         sample_segment(s, i0, k, step, derivative, tile + fill);
         fill += k * N;

@@ -167,7 +167,8 @@ class py_curve {
 
   // curve::sample into a new buffer of shape (n_seg * per_segment + 1, dim); optionally the
   // parameter value of each row (t = t0 + w h of its segment).
-  nb::object sample(std::int64_t per_segment, int derivative, bool with_t) const {
+  // workers: sample_parallel's (0: one thread per core for large outputs; 1: the calling thread).
+  nb::object sample(std::int64_t per_segment, int derivative, bool with_t, unsigned workers) const {
     check_derivative(derivative);
     if (per_segment < 1)
       throw nb::value_error(("per_segment: must be at least 1, got " + std::to_string(per_segment)).c_str());
@@ -182,7 +183,7 @@ class py_curve {
       tp::status s;
       {
         nb::gil_scoped_release nogil;
-        s = c.sample(per, out, rows * N, derivative);
+        s = c.sample_parallel(per, out, rows * N, derivative, workers);
       }
       if (s != tp::status::ok) fail_status(s, "sample: the curve could not be sampled");
       if (!with_t) return a;
@@ -199,7 +200,7 @@ class py_curve {
 
   // curve::sample into the caller's array (C-contiguous, writeable, the curve's dtype, shape
   // (n_seg * per_segment + 1, dim)): no allocation, so repeated sampling runs at memory speed.
-  void sample_into(std::int64_t per_segment, int derivative, nb::ndarray<nb::device::cpu> out) const {
+  void sample_into(std::int64_t per_segment, int derivative, nb::ndarray<nb::device::cpu> out, unsigned workers) const {
     check_derivative(derivative);
     if (per_segment < 1)
       throw nb::value_error(("per_segment: must be at least 1, got " + std::to_string(per_segment)).c_str());
@@ -218,7 +219,7 @@ class py_curve {
       tp::status s;
       {
         nb::gil_scoped_release nogil;
-        s = c.sample(per, static_cast<T*>(out.data()), rows * N, derivative);
+        s = c.sample_parallel(per, static_cast<T*>(out.data()), rows * N, derivative, workers);
       }
       if (s != tp::status::ok) fail_status(s, "sample: the curve could not be sampled");
     }, c_);
@@ -306,8 +307,10 @@ void bind_curve(nb::module_& m) {
       .def("evaluate", &py_curve::evaluate, nb::arg("t"), nb::arg("derivative") = 0, nb::arg("outside") = "raise")
       .def("kinematics", &py_curve::kinematics, nb::arg("t"), nb::arg("outside") = "raise")
       .def("locate", &py_curve::locate, nb::arg("t"))
-      .def("sample", &py_curve::sample, nb::arg("per_segment"), nb::arg("derivative") = 0, nb::arg("with_t") = false)
-      .def("sample_into", &py_curve::sample_into, nb::arg("per_segment"), nb::arg("derivative"), nb::arg("out"))
+      .def("sample", &py_curve::sample, nb::arg("per_segment"), nb::arg("derivative") = 0, nb::arg("with_t") = false,
+           nb::arg("workers") = 0)
+      .def("sample_into", &py_curve::sample_into, nb::arg("per_segment"), nb::arg("derivative"), nb::arg("out"),
+           nb::arg("workers") = 0)
       .def("max_chord_deviation", &py_curve::max_chord_deviation)
       .def("chord_distance", &py_curve::chord_distance, nb::arg("t"), nb::arg("outside") = "raise")
       .def("loop_free", &py_curve::loop_free);

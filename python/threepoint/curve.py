@@ -146,31 +146,40 @@ class Curve:
 
     @overload
     def sample(
-        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[False] = ..., out: Any = ...
+        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[False] = ..., out: Any = ...,
+        workers: int | None = ...,
     ) -> np.ndarray: ...
     @overload
     def sample(
-        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[True]
+        self, per_segment: int = ..., *, derivative: int = ..., return_t: Literal[True], workers: int | None = ...
     ) -> tuple[np.ndarray, np.ndarray]: ...
 
-    def sample(self, per_segment: int = 100, *, derivative: int = 0, return_t: bool = False, out: Any = None):
+    def sample(self, per_segment: int = 100, *, derivative: int = 0, return_t: bool = False, out: Any = None,
+               workers: int | None = None):
         """``per_segment`` points per segment at w = i / per_segment, then the end point: shape
         (segment_count * per_segment + 1, dim), one C++ call (the paper's Table 1 workload).
         With ``return_t=True`` returns ``(t, points)``, t being the parameter of each row.
         With ``out=`` (a C-contiguous, writeable array of that shape and the curve's dtype) the
         points are written there and ``out`` is returned: no allocation, for repeated sampling.
+        ``workers``: threads that share the work (each writes its own run of segments; the values
+        are the same bit for bit). ``None``: one per core, for outputs of at least 4 MiB per
+        thread, so large outputs are written at the memory's speed rather than one core's; ``1``:
+        the calling thread only. The GIL is released either way.
         """
         n = _args.as_index(per_segment, "per_segment")
         d = _args.as_index(derivative, "derivative")
+        k = 0 if workers is None else _args.as_index(workers, "workers")
+        if workers is not None and not 1 <= k <= 1024:
+            raise ValueError(f"workers: must be None or an integer from 1 to 1024, got {k}")
         if out is None:
-            return self._c.sample(n, d, bool(return_t))
+            return self._c.sample(n, d, bool(return_t), k)
         if not isinstance(out, np.ndarray):
             raise TypeError(f"out: must be a numpy array, got {type(out).__name__}")
         if return_t:
             raise ValueError("out: cannot be combined with return_t=True")
         if not out.flags.writeable:
             raise ValueError("out: must be writeable")
-        self._c.sample_into(n, d, out)
+        self._c.sample_into(n, d, out, k)
         return out
 
     # ---- bounds ------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 
@@ -276,6 +277,53 @@ TEST(Api, LargeSampleUsesTheSameValues) {
   }
   const auto last = c.evaluate(c.domain_end());
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(buf[buf.size() - 3 + d], last[d], 1e-12 * (1 + std::fabs(last[d])));
+}
+}  // namespace
+
+namespace {
+// sample_parallel writes what sample() writes, bit for bit, whatever the number of threads, for
+// outputs that are split (streamed or not, at any alignment) and outputs too small to split, and
+// nothing past the end; it refuses what sample() refuses.
+template <class T>
+void expect_parallel_is_sample(const curve<T, 3>& c, std::size_t per, int derivative, std::size_t offset) {
+  const std::size_t n = c.sample_count(per) * 3;
+  std::vector<T> want(n), got(n + offset + 1, std::numeric_limits<T>::quiet_NaN());
+  ASSERT_EQ(c.sample(per, want.data(), n, derivative), status::ok);
+  for (unsigned workers : {0u, 1u, 2u, 3u, 7u}) {
+    std::fill(got.begin(), got.end(), std::numeric_limits<T>::quiet_NaN());
+    ASSERT_EQ(c.sample_parallel(per, got.data() + offset, n, derivative, workers), status::ok);
+    ASSERT_EQ(std::memcmp(got.data() + offset, want.data(), n * sizeof(T)), 0) << workers << " workers";
+    EXPECT_TRUE(std::isnan(got[n + offset])) << "written past the end";
+    for (std::size_t i = 0; i < offset; ++i) EXPECT_TRUE(std::isnan(got[i])) << "written before the start";
+  }
+}
+
+TEST(Api, ParallelSampleIsSample) {
+  std::mt19937_64 rng(tpt::g_seed + 22);
+  spline<double, 3> g;
+  g.points = tpt::random_points<double, 3>(rng, 12001);
+  g.points[500] = g.points[501];  // a skipped segment inside a part
+  g.param = parameterization<double>::power(0.5);
+  const auto c = g.build();
+  // 12000 x 97 x 3 doubles = 28 MB: split into parts, streamed; odd offsets are unaligned
+  for (std::size_t offset : {0, 1, 3}) expect_parallel_is_sample(c, 97, 0, offset);
+  expect_parallel_is_sample(c, 64, 1, 0);
+  expect_parallel_is_sample(c, 50, 2, 5);
+  spline<float, 3> gf;
+  gf.points.clear();
+  for (const auto& p : g.points) gf.points.push_back({{float(p[0]), float(p[1]), float(p[2])}});
+  gf.param = parameterization<float>::power(0.5f);
+  const auto cf = gf.build();
+  expect_parallel_is_sample(cf, 193, 0, 1);  // 27 MB of float
+  // too small to split: the calling thread alone
+  g.points.resize(40);
+  expect_parallel_is_sample(g.build(), 10, 0, 1);
+  // what sample() refuses
+  std::vector<double> buf(c.sample_count(8) * 3);
+  EXPECT_EQ(c.sample_parallel(8, buf.data(), buf.size() - 1), status::size_mismatch);
+  EXPECT_EQ(c.sample_parallel(0, buf.data(), buf.size()), status::bad_parameter);
+  EXPECT_EQ(c.sample_parallel(8, buf.data(), buf.size(), 3), status::bad_parameter);
+  EXPECT_EQ((curve<double, 3>().sample_parallel(8, buf.data(), buf.size())), status::too_few_points);
 }
 }  // namespace
 

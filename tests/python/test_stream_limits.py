@@ -55,3 +55,30 @@ def test_sample_into_a_callers_array(dtype):
     ro.flags.writeable = False
     with pytest.raises(ValueError, match="writeable"):
         c.sample(10, out=ro)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_sample_on_several_threads_is_the_same(dtype):
+    # 6,000 segments x 100 x 3 values: 14 MB in float64, so the default splits it across the cores
+    pts = np.random.default_rng(7).uniform(-100, 100, (6001, 3)).astype(dtype)
+    pts[300] = pts[301]  # a skipped segment
+    c = tp.CatmullRomSpline(pts, beta=0.5)
+    one = c.sample(100, workers=1)
+    if dtype == np.float64:  # (in float32, t near 2e4 is itself rounded by 1e-3)
+        t = c.sample(100, return_t=True, workers=1)[0]
+        np.testing.assert_allclose(one[::997], c(t[::997]), rtol=0, atol=1e-9)
+    for workers in (None, 2, 3, 8):
+        np.testing.assert_array_equal(c.sample(100, workers=workers), one)
+        out = np.full_like(one, np.nan)
+        assert c.sample(100, out=out, workers=workers) is out
+        np.testing.assert_array_equal(out, one)
+    np.testing.assert_array_equal(c.sample(100, derivative=2, workers=3), c.sample(100, derivative=2, workers=1))
+
+
+def test_workers_is_checked():
+    c = tp.ThreePointSpline(np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0]]))
+    for bad in (0, -1, 1025):
+        with pytest.raises(ValueError, match=r"workers: must be None or an integer from 1 to 1024, got"):
+            c.sample(10, workers=bad)
+    with pytest.raises(TypeError, match="workers: must be an integer"):
+        c.sample(10, workers=1.5)
