@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "knot_rules.hpp"
 #include "tangent_rules.hpp"
@@ -24,6 +27,50 @@
 
 namespace threepoint {
 namespace detail {
+// The square root of x >= 0 (or NaN), correctly rounded as std::sqrt, without std::sqrt's test
+// for a negative argument (which sets errno unless -fno-math-errno): the one instruction.
+// (The instruction itself rather than the intrinsics, which clear the vector's other lanes first.)
+template <class T>
+inline T sqrt_nonnegative(T x) noexcept {
+#if defined(__GNUC__) && defined(__AVX__)
+  if constexpr (std::is_same_v<T, float>) {
+    __asm__("vsqrtss %1, %1, %0" : "=x"(x) : "x"(x));
+    return x;
+  } else if constexpr (std::is_same_v<T, double>) {
+    __asm__("vsqrtsd %1, %1, %0" : "=x"(x) : "x"(x));
+    return x;
+  }
+#elif defined(__GNUC__) && defined(__SSE2__)
+  if constexpr (std::is_same_v<T, float>) {
+    __asm__("sqrtss %0, %0" : "+x"(x));
+    return x;
+  } else if constexpr (std::is_same_v<T, double>) {
+    __asm__("sqrtsd %0, %0" : "+x"(x));
+    return x;
+  }
+#endif
+  return std::sqrt(x);
+}
+// Whether x and y (squared lengths) are both normal, finite and positive: min normal <= x, y <= max
+// (false for 0, -0, subnormals, negatives, infinities and NaN). On the bits of an IEEE float each is
+// one unsigned comparison, since the positive normal numbers are exactly the bit patterns from
+// min's to max's; one comparison of the larger offset covers both.
+template <class T>
+inline bool normal_squares(T x, T y) noexcept {
+  if constexpr (std::numeric_limits<T>::is_iec559 && (sizeof(T) == 4 || sizeof(T) == 8)) {
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    U bx, by, lo, hi;
+    const T mn = std::numeric_limits<T>::min(), mx = std::numeric_limits<T>::max();
+    std::memcpy(&bx, &x, sizeof(T));
+    std::memcpy(&by, &y, sizeof(T));
+    std::memcpy(&lo, &mn, sizeof(T));
+    std::memcpy(&hi, &mx, sizeof(T));
+    return std::max(U(bx - lo), U(by - lo)) <= U(hi - lo);
+  } else {
+    const T mn = std::numeric_limits<T>::min(), mx = std::numeric_limits<T>::max();
+    return x >= mn && x <= mx && y >= mn && y <= mx;
+  }
+}
 // F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
 template <class T, int N>
 point<T, N> hermite_point(const point<T, N>& p0, const point<T, N>& d, const point<T, N>& a, const point<T, N>& b,
@@ -48,10 +95,9 @@ template <class T, int N>
 inline T knot_length(const point<T, N>& from, const point<T, N>& to, T beta) noexcept {
   const point<T, N> d = to - from;
   const T dd = dot(d, d);
-  if (!(dd >= std::numeric_limits<T>::min() && dd <= std::numeric_limits<T>::max()))
-    return knot_length_scaled(from, to, beta);
-  if (beta == T(0.5)) return std::sqrt(std::sqrt(dd));
-  if (beta == T(1)) return std::sqrt(dd);
+  if (!normal_squares(dd, dd)) return knot_length_scaled(from, to, beta);
+  if (beta == T(0.5)) return sqrt_nonnegative(sqrt_nonnegative(dd));
+  if (beta == T(1)) return sqrt_nonnegative(dd);
   if (beta == T(0)) return T(1);
   return std::pow(dd, beta / T(2));
 }
@@ -88,17 +134,20 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
   const T dd0 = dot(d0, d0), dd1 = dot(d, d);
   T k;
-  if (std::min(dd0, dd1) >= std::numeric_limits<T>::min() && std::max(dd0, dd1) <= std::numeric_limits<T>::max()) {
+  if (detail::normal_squares(dd0, dd1)) {
     const T ratio = dd1 / dd0;
-    k = beta == T(0.5) ? std::sqrt(std::sqrt(ratio)) : beta == T(1) ? std::sqrt(ratio) : std::pow(ratio, beta / T(2));
+    k = beta == T(0.5)   ? detail::sqrt_nonnegative(detail::sqrt_nonnegative(ratio))
+        : beta == T(1) ? detail::sqrt_nonnegative(ratio)
+                       : std::pow(ratio, beta / T(2));
   } else {
     k = detail::knot_ratio_scaled(pm, p0, p1, beta);
   }
-  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
+  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
+  // without k first, so that only one product and one sum wait for the divisions.
   const T omw = T(1) - w;
-  const T a = k * w * omw * omw, b = w * w * (T(2) - w);
+  const T a = w * omw * omw, b = w * w * (T(2) - w), ka = k * a;
   point<T, N> f{};
-  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + a * d0.v[i] + b * d.v[i];
+  for (int i = 0; i < N; ++i) f.v[i] = (p0.v[i] + b * d.v[i]) + ka * d0.v[i];
   return f;
 }
 
@@ -137,12 +186,14 @@ inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
   // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
   const T a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
-  point<T, N> a{}, b{};
-  for (int i = 0; i < N; ++i) {
-    a.v[i] = a0 * d0.v[i] + a1 * d.v[i];
-    b.v[i] = b1 * d.v[i] + b2 * d2.v[i];
-  }
-  return detail::hermite_point(p0, d, a, b, w);
+  // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
+  // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
+  const T w2 = w * w, omw = T(1) - w;
+  const T h10 = w * omw * omw, h11 = w2 * (w - T(1)), h01 = w2 * (T(3) - T(2) * w);
+  const T cd = h01 + h10 * a1 + h11 * b1, c0 = h10 * a0, c2 = h11 * b2;
+  point<T, N> f{};
+  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + cd * d.v[i] + c0 * d0.v[i] + c2 * d2.v[i];
+  return f;
 }
 
 }  // namespace threepoint

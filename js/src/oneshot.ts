@@ -84,10 +84,11 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv);
     k = s0 > 0 ? s1 / s0 : 0;
   }
-  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors
+  // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
+  // without k first, in the order of oneshot.hpp
   const omw = 1 - w;
-  const a = k * w * omw * omw, b = w * w * (2 - w);
-  for (let i = 0; i < N; ++i) out[i] = p0[i]! + a * s.d0[i]! + b * s.d[i]!;
+  const a = w * omw * omw, b = w * w * (2 - w), ka = k * a;
+  for (let i = 0; i < N; ++i) out[i] = (p0[i]! + b * s.d[i]!) + ka * s.d0[i]!;
   return out;
 }
 
@@ -134,9 +135,11 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
   // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
   const a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
-  for (let i = 0; i < N; ++i) {
-    s.a[i] = a0 * s.d0[i]! + a1 * s.d[i]!;
-    s.b[i] = b1 * s.d[i]! + b2 * s.d2[i]!;
-  }
-  return hermitePoint(p0, s.d, s.a, s.b, w, out);
+  // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
+  // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
+  const w2 = w * w, omw = 1 - w;
+  const h10 = w * omw * omw, h11 = w2 * (w - 1), h01 = w2 * (3 - 2 * w);
+  const cd = h01 + h10 * a1 + h11 * b1, c0 = h10 * a0, c2 = h11 * b2;
+  for (let i = 0; i < N; ++i) out[i] = p0[i]! + cd * s.d[i]! + c0 * s.d0[i]! + c2 * s.d2[i]!;
+  return out;
 }

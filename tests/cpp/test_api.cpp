@@ -374,6 +374,48 @@ TEST(Api, OneShotAtExtremeScales) {
   }
 }
 
+// The same in float, where the squared chords leave the normal range sooner (1e-20 squared is
+// subnormal, 3e19 squared overflows): the fast path's integer range test sends them to the scaled one.
+TEST(Api, OneShotAtExtremeScalesFloat) {
+  const std::vector<pt<float, 3>> unit{{{0, 0, 0}}, {{1, 0, 0.5f}}, {{1, 1, 0}}, {{0, 1, 0.25f}}};
+  for (float lambda : {1e-30f, 1e-20f, 1.0f, 1e19f, 3e19f}) {
+    std::vector<pt<float, 3>> p;
+    for (const auto& x : unit) p.push_back(lambda * x);
+    spline<float, 3> g;
+    g.points = p;
+    g.param = parameterization<float>::power(0.5f);
+    g.rule = tangent_rule::catmull_rom;
+    const auto cr = g.build();
+    g.rule = tangent_rule::three_point;
+    const auto tps = g.build();
+    for (float w : {0.25f, 0.5f, 0.75f}) {
+      const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, 0.5f);
+      const auto b = three_point_recursive_at(p[0], p[1], p[2], w, 0.5f);
+      EXPECT_LE(max_abs((1 / lambda) * (a - cr.segments()[1].position_at(w))), 1e-5f) << lambda;
+      EXPECT_LE(max_abs((1 / lambda) * (b - tps.segments()[1].position_at(w))), 1e-5f) << lambda;
+    }
+  }
+}
+
+// normal_squares on the bits is the comparison it replaces, for every kind of value.
+template <class T>
+void expect_normal_squares_is_the_comparison() {
+  using L = std::numeric_limits<T>;
+  const T vals[] = {T(0), -T(0), L::denorm_min(), std::nextafter(L::min(), T(0)), L::min(),
+                    std::nextafter(L::min(), T(1)), T(1), T(0.5), std::nextafter(L::max(), T(0)), L::max(),
+                    L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(), -L::min(), T(-1), -L::max()};
+  for (T x : vals)
+    for (T y : vals) {
+      const bool want = std::min(x, y) >= L::min() && std::max(x, y) <= L::max() && x == x && y == y;
+      EXPECT_EQ(detail::normal_squares(x, y), want) << x << " " << y;
+    }
+}
+TEST(Api, NormalSquaresIsTheComparison) {
+  expect_normal_squares_is_the_comparison<float>();
+  expect_normal_squares_is_the_comparison<double>();
+  expect_normal_squares_is_the_comparison<long double>();
+}
+
 // The default parameterisation is each rule's classic one: TPS alpha = 1, CR alpha = 0.5 (eq. 3).
 TEST(Api, ClassicDefaults) {
   spline<double, 2> g;
