@@ -141,6 +141,48 @@ double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) 
   return one_shot<method::recursive_tps>(pts, per);
 }
 
+// What the divider alone costs: ns per square root and per division of T at full throughput (eight
+// independent chains, scalar instructions). Recursive TPS needs 1 division and 2 roots per point,
+// centripetal CR 4 and 6, so these give each method's floor on this machine.
+struct divider_cost {
+  double sqrt_ns, div_ns;
+};
+template <class T>
+divider_cost divider_ns() {
+  constexpr int chains = 8;
+  const std::size_t n = 20000000;
+  T x[chains];
+  auto reset = [&] {
+    for (int j = 0; j < chains; ++j) x[j] = T(1.5) + T(j) / T(8);
+  };
+  reset();
+  const double root = best_of(3, [&] {  // x = sqrt(x) * 1.7 keeps x away from 1 (near 2.89)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int j = 0; j < chains; ++j) {
+        x[j] = detail::sqrt_nonnegative(x[j]) * T(1.7);
+        asm volatile("" : "+x"(x[j]));
+      }
+  });
+  for (int j = 0; j < chains; ++j) g_sink = g_sink + static_cast<double>(x[j]);
+  reset();
+  const double quot = best_of(3, [&] {  // x = 2.5 / x alternates between two values
+    for (std::size_t i = 0; i < n; ++i)
+      for (int j = 0; j < chains; ++j) {
+        x[j] = T(2.5) / x[j];
+        asm volatile("" : "+x"(x[j]));
+      }
+  });
+  for (int j = 0; j < chains; ++j) g_sink = g_sink + static_cast<double>(x[j]);
+  const double ops = double(n) * chains;
+  return {root / ops * 1e9, quot / ops * 1e9};
+}
+
+template <class T>
+const divider_cost& divider_once() {  // measured once per scalar type
+  static const divider_cost dc = divider_ns<T>();
+  return dc;
+}
+
 template <class T, int N>
 void table1(const settings& s) {
   const auto pts = random_points<T, N>(s.points, 1);
@@ -167,6 +209,17 @@ void table1(const settings& s) {
   const bool order = secs[1] < secs[0];
   std::printf("  target: recursive TPS <= 0.35 of centripetal CR: %.2f -> %s; uniform TPS below uniform CR: %s\n",
               r_tps, r_tps <= 0.35 ? "MET" : "NOT MET", order ? "MET" : "NOT MET");
+  const divider_cost dc = divider_once<T>();
+  const double tps_div = dc.div_ns + 2 * dc.sqrt_ns, cr_div = 4 * dc.div_ns + 6 * dc.sqrt_ns;
+  std::printf("  the divider alone (%s: %.3f ns per root, %.3f per division at full throughput): recursive TPS's 1 + 2 "
+              "take %.3f ns, centripetal CR's 4 + 6 %.3f ns (a floor of %.2f for the ratio)\n",
+              tname(T{}), dc.sqrt_ns, dc.div_ns, tps_div, cr_div, tps_div / cr_div);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "{\"kind\":\"divider\",\"scalar\":\"%s\",\"dim\":%d,\"sqrt_ns\":%.6g,\"div_ns\":%.6g,"
+                "\"recursive_tps_ns\":%.6g,\"centripetal_cr_ns\":%.6g}",
+                tname(T{}), N, dc.sqrt_ns, dc.div_ns, tps_div, cr_div);
+  record(buf);
 }
 
 // ---- 2. batch sampling and the streaming-store bandwidth ------------------------------------------

@@ -140,8 +140,18 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
     t1 = {(r["scalar"], r["dim"], r["method"]): r for r in kind(cpp, "table1")}
     if t1:
         vals = [(f"{s} {d}-D", t1[(s, d, "recursive TPS")]["ratio_to_centripetal_cr"]) for s, d in CONFIGS]
+        measured = ", ".join(f"{c} {v:.3f}" for c, v in vals)
+        div = {(r["scalar"], r["dim"]): r for r in kind(cpp, "divider")}
+        short = [(s, d) for (s, d), (_, v) in zip(CONFIGS, vals) if v > 0.35 and (s, d) in div]
+        if short:  # what the divider alone would allow, from the same run
+            measured += "; " + "; ".join(
+                f"{s} {d}-D: recursive TPS {g(t1[(s, d, 'recursive TPS')]['ns_per_point'])} ns per point, of which its "
+                f"division and 2 roots take {g(div[(s, d)]['recursive_tps_ns'])} ns at the divider's full throughput; "
+                f"centripetal CR {g(t1[(s, d, 'centripetal CR')]['ns_per_point'])} ns, of which its 4 divisions and 6 "
+                f"roots take {g(div[(s, d)]['centripetal_cr_ns'])} ns (floor of the ratio "
+                f"{div[(s, d)]['recursive_tps_ns'] / div[(s, d)]['centripetal_cr_ns']:.2f})" for s, d in short)
         t.add("One-shot: recursive TPS <= 0.35 of centripetal CR (each scalar and dimension)",
-              ", ".join(f"{c} {v:.2f}" for c, v in vals), all(v <= 0.35 for _, v in vals))
+              measured, all(v <= 0.35 for _, v in vals))
         vals = [(f"{s} {d}-D", t1[(s, d, "uniform TPS")]["ns_per_point"] / t1[(s, d, "uniform CR")]["ns_per_point"])
                 for s, d in CONFIGS]
         t.add("One-shot: uniform TPS below uniform CR (time ratio < 1)",
@@ -178,8 +188,9 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
                 need = min(peers[("scipy", v)]["eval_ms"] for v, _ in vals) * 1e6 / peers[("scipy", vals[0][0])]["samples"] / 20
                 measured += (f" (20x on one thread needs at most {g(need)} ns per point; one core's streaming stores "
                              f"alone take {g(floor)} ns per point for this output)")
-        t.add(f"Python sample() >= 20x faster than scipy, same workload (both return a new array; sample() uses every "
-              f"core ({(one(py, 'python_machine') or {}).get('cores', '?')}) for an output this large, scipy one)",
+        t.add(f"Python sample() >= 20x faster than scipy, same workload (both return a new array; sample() splits an "
+              f"output of 4 MiB or more per thread across the cores, {(one(py, 'python_machine') or {}).get('cores', '?')} "
+              "here; scipy runs on one)",
               measured, all(x >= 20 for _, x in vals))
     jpeers = peer_rows(js)
     for impl, need in (("curve-interpolator", 10), ("three.js", 30)):
@@ -280,6 +291,25 @@ def section_table1(cpp: list[dict], machine: dict) -> str:
     rows = [[m] + [f"{g(t1[(s, d, m)]['ns_per_point'])} ({rate(t1[(s, d, m)]['ns_per_point'])})" for s, d in CONFIGS]
             for m in METHODS]
     out += [table(["method"] + [f"{s} {d}-D" for s, d in CONFIGS], rows)]
+    div = {(r["scalar"], r["dim"]): r for r in kind(cpp, "divider")}
+    if div:
+        out += ["", "What the divider alone takes, measured in the same run: square roots and divisions of the scalar "
+                "type at full throughput (eight independent chains of scalar instructions), times the number each "
+                "method needs per point. Where a method's time is near its divider time, the divider sets it; "
+                "what is left is the rest of the evaluation (loads, differences, dot products, the Hermite sum) "
+                "that did not overlap with it.", ""]
+        rows = []
+        for s_, d in CONFIGS:
+            if (s_, d) not in div:
+                continue
+            r = div[(s_, d)]
+            tps, cr = t1[(s_, d, "recursive TPS")]["ns_per_point"], t1[(s_, d, "centripetal CR")]["ns_per_point"]
+            rows.append([f"{s_} {d}-D", g(r["sqrt_ns"]), g(r["div_ns"]), g(r["recursive_tps_ns"]), g(tps),
+                         g(r["centripetal_cr_ns"]), g(cr), f"{r['recursive_tps_ns'] / r['centripetal_cr_ns']:.2f}",
+                         f"{tps / cr:.2f}"])
+        out.append(table(["scalar, dim", "ns per root", "ns per division", "recursive TPS: 1 + 2, ns",
+                          "recursive TPS, measured", "centripetal CR: 4 + 6, ns", "centripetal CR, measured",
+                          "ratio of the divider times", "ratio measured"], rows, "lrrrrrrrr"))
     return "\n".join(out) + "\n"
 
 
