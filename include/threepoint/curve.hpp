@@ -133,11 +133,11 @@ class curve {
     return status::ok;
   }
 
-  // sample() on up to `workers` threads (0: one per hardware thread), each writing one contiguous
-  // run of segments, for batch work where one core's stores are slower than the memory. It starts
-  // threads, so it is not for the real-time path (sample() is). An output under 4 MiB per thread
-  // is not split; if a thread cannot be started its share runs on the calling thread. The values
-  // are the same as sample()'s, bit for bit.
+  // sample() on up to `workers` threads (0: one per hardware thread; at most 256), each writing one
+  // contiguous run of segments, for batch work where one core's stores are slower than the memory.
+  // It starts threads, so it is not for the real-time path (sample() is). An output under 4 MiB
+  // per thread is not split; if a thread cannot be started its share runs on the calling thread
+  // (built without exceptions, every share does). The values are the same as sample()'s, bit for bit.
   status sample_parallel(std::size_t per_segment, T* out, std::size_t out_size, int derivative = 0,
                          unsigned workers = 0) const noexcept {
     const status s = check_sample(per_segment, out, out_size, derivative);
@@ -149,10 +149,11 @@ class curve {
     const bool stream = streams(per_segment);
     std::thread threads[max_parallel_parts];
     std::size_t started = 0;
-    // part j: segments [j n / parts, (j + 1) n / parts); part 0 on the calling thread
-    auto part = [&](std::size_t j) {
-      sample_part(j * segments_.size() / parts, (j + 1) * segments_.size() / parts, per_segment, derivative, out, stream);
-    };
+    // part j: segments [floor(j n / parts), floor((j + 1) n / parts)), computed without forming j n
+    // (which could overflow a 32-bit size_t); part 0 on the calling thread
+    const std::size_t n = segments_.size(), q = n / parts, r = n % parts;
+    auto start = [&](std::size_t j) { return j * q + j * r / parts; };
+    auto part = [&](std::size_t j) { sample_part(start(j), start(j + 1), per_segment, derivative, out, stream); };
 #if defined(__cpp_exceptions)
     try {
       for (; started + 1 < parts; ++started) threads[started] = std::thread(part, started + 1);
@@ -203,7 +204,7 @@ class curve {
   static constexpr std::size_t streaming_store_bytes = std::size_t(8) << 20;
 
   // sample_parallel(): at least this much output per thread, and at most this many threads
-  static constexpr std::size_t parallel_part_bytes = std::size_t(4) << 20, max_parallel_parts = 64;
+  static constexpr std::size_t parallel_part_bytes = std::size_t(4) << 20, max_parallel_parts = 256;
 
   status check_sample(std::size_t per_segment, const T* out, std::size_t out_size, int derivative) const noexcept {
     if (segments_.empty()) return status::too_few_points;
@@ -266,7 +267,10 @@ class curve {
     _mm_sfence();
   }
   // Writes the tile's whole cache lines to dst (the first `head` values with plain stores, until
-  // dst is line-aligned) and moves what is left of a line to the front of the tile.
+  // dst is line-aligned) and moves what is left of a line to the front of the tile. Only lines that
+  // lie wholly inside this call's output are streamed; its first and last partial lines get plain
+  // stores. sample_parallel relies on that: a line shared by two threads' parts gets only plain
+  // stores, to different bytes.
   static T* stream_lines(T* dst, T* tile, std::size_t& fill, std::size_t& head) noexcept {
     constexpr std::size_t line = 64 / sizeof(T);
     std::size_t i = 0;

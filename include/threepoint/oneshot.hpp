@@ -33,11 +33,11 @@ namespace detail {
 template <class T>
 inline T sqrt_nonnegative(T x) noexcept {
 #if defined(__GNUC__) && defined(__AVX__)
-  if constexpr (std::is_same_v<T, float>) {
-    __asm__("vsqrtss %1, %1, %0" : "=x"(x) : "x"(x));
+  if constexpr (std::is_same_v<T, float>) {  // one register throughout: the same in AT&T and Intel syntax
+    __asm__("vsqrtss %0, %0, %0" : "+x"(x));
     return x;
   } else if constexpr (std::is_same_v<T, double>) {
-    __asm__("vsqrtsd %1, %1, %0" : "=x"(x) : "x"(x));
+    __asm__("vsqrtsd %0, %0, %0" : "+x"(x));
     return x;
   }
 #elif defined(__GNUC__) && defined(__SSE2__)
@@ -51,25 +51,39 @@ inline T sqrt_nonnegative(T x) noexcept {
 #endif
   return std::sqrt(x);
 }
-// Whether x and y (squared lengths) are both normal, finite and positive: min normal <= x, y <= max
-// (false for 0, -0, subnormals, negatives, infinities and NaN). On the bits of an IEEE float each is
-// one unsigned comparison, since the positive normal numbers are exactly the bit patterns from
-// min's to max's; one comparison of the larger offset covers both.
+// 2^e, at compile time.
 template <class T>
-inline bool normal_squares(T x, T y) noexcept {
+constexpr T pow2(int e) noexcept {
+  T r = 1;
+  for (; e > 0; --e) r *= 2;
+  for (; e < 0; ++e) r /= 2;
+  return r;
+}
+// Whether every argument (a squared length) lies in [lo, hi], for 0 < lo <= hi <= max (false for
+// NaN, and for 0, -0 and negatives). On the bits of an IEEE float each is one unsigned comparison,
+// since the bit patterns of positive numbers are in the order of their values; one comparison of
+// the largest offset covers them all.
+template <class T, class... More>
+inline bool all_within(T lo, T hi, T x, More... more) noexcept {
   if constexpr (std::numeric_limits<T>::is_iec559 && (sizeof(T) == 4 || sizeof(T) == 8)) {
     using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    U bx, by, lo, hi;
-    const T mn = std::numeric_limits<T>::min(), mx = std::numeric_limits<T>::max();
-    std::memcpy(&bx, &x, sizeof(T));
-    std::memcpy(&by, &y, sizeof(T));
-    std::memcpy(&lo, &mn, sizeof(T));
-    std::memcpy(&hi, &mx, sizeof(T));
-    return std::max(U(bx - lo), U(by - lo)) <= U(hi - lo);
+    auto bits = [](T v) {
+      U b;
+      std::memcpy(&b, &v, sizeof(T));
+      return b;
+    };
+    const U base = bits(lo);
+    U top = U(bits(x) - base);
+    ((top = std::max(top, U(bits(T(more)) - base))), ...);
+    return top <= U(bits(hi) - base);
   } else {
-    const T mn = std::numeric_limits<T>::min(), mx = std::numeric_limits<T>::max();
-    return x >= mn && x <= mx && y >= mn && y <= mx;
+    return x >= lo && x <= hi && ((T(more) >= lo && T(more) <= hi) && ...);
   }
+}
+// Whether every argument is a normal, finite, positive number.
+template <class T, class... More>
+inline bool normal_positive(T x, More... more) noexcept {
+  return all_within(std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), x, more...);
 }
 // F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
 template <class T, int N>
@@ -95,7 +109,7 @@ template <class T, int N>
 inline T knot_length(const point<T, N>& from, const point<T, N>& to, T beta) noexcept {
   const point<T, N> d = to - from;
   const T dd = dot(d, d);
-  if (!normal_squares(dd, dd)) return knot_length_scaled(from, to, beta);
+  if (!normal_positive(dd)) return knot_length_scaled(from, to, beta);
   if (beta == T(0.5)) return sqrt_nonnegative(sqrt_nonnegative(dd));
   if (beta == T(1)) return sqrt_nonnegative(dd);
   if (beta == T(0)) return T(1);
@@ -133,8 +147,11 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   const point<T, N> d0 = p0 - pm, d = p1 - p0;
   // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
   const T dd0 = dot(d0, d0), dd1 = dot(d, d);
+  // Squares within [sqrt(min), 1 / sqrt(min)] (2^-63 to 2^63 in float) have a normal quotient; the
+  // others (chords tiny, huge, or of very different lengths) take the scaled norms.
+  constexpr T band = detail::pow2<T>((std::numeric_limits<T>::min_exponent - 1) / 2);
   T k;
-  if (detail::normal_squares(dd0, dd1)) {
+  if (detail::all_within(band, T(1) / band, dd0, dd1)) {
     const T ratio = dd1 / dd0;
     k = beta == T(0.5)   ? detail::sqrt_nonnegative(detail::sqrt_nonnegative(ratio))
         : beta == T(1) ? detail::sqrt_nonnegative(ratio)
@@ -184,8 +201,9 @@ inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
-  // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
-  const T a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
+  // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
+  // chords, or for chords of very different lengths (the second factor is at most 1)
+  const T a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
   // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
   // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
   const T w2 = w * w, omw = T(1) - w;

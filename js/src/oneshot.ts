@@ -8,6 +8,9 @@
 // Every function writes into `out` and, after the first call for a dimension, allocates nothing.
 import { powerInterval, type Interval } from './knotRules.js';
 import { DBL_MIN, dot, type Point, type PointLike } from './point.js';
+
+// sqrt(DBL_MIN): squared chords within [SQUARE_BAND, 1 / SQUARE_BAND] have a normal quotient
+const SQUARE_BAND = 2 ** -511;
 import { catmullRomTangent, chordQuotient, makeQuotient, type ChordQuotient } from './tangentRules.js';
 
 interface Scratch {
@@ -77,7 +80,9 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
   const dd0 = dot(s.d0, s.d0, N), dd1 = dot(s.d, s.d, N);
   let k: number;
-  if (dd0 >= DBL_MIN && dd1 >= DBL_MIN && dd0 <= Number.MAX_VALUE && dd1 <= Number.MAX_VALUE) {
+  // Squares within [sqrt(min), 1 / sqrt(min)] = [2^-511, 2^511] have a normal quotient; the others
+  // (chords tiny, huge, or of very different lengths) take the scaled norms
+  if (dd0 >= SQUARE_BAND && dd1 >= SQUARE_BAND && dd0 <= 1 / SQUARE_BAND && dd1 <= 1 / SQUARE_BAND) {
     const ratio = dd1 / dd0;
     k = beta === 0.5 ? Math.sqrt(Math.sqrt(ratio)) : beta === 1 ? Math.sqrt(ratio) : Math.pow(ratio, beta / 2);
   } else {
@@ -133,8 +138,9 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
   // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
-  // (s1 / s0) s1 rather than s1^2 / s0: no under- or overflow for tiny or huge chords
-  const a0 = (s1 / s0) * s1 * i01, a1 = s0 * i01, b1 = s2 * i12, b2 = (s1 / s2) * s1 * i12;
+  // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
+  // chords, or for chords of very different lengths (the second factor is at most 1)
+  const a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
   // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
   // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
   const w2 = w * w, omw = 1 - w;

@@ -191,6 +191,24 @@ describe('one-shot functions at extreme scales', () => {
   });
 });
 
+// Chords of very different lengths: both squares normal, their quotient not (regression: recursive
+// TPS gave Infinity and NaN, centripetal CR overflowed for beta = 1).
+describe('one-shot functions across scales', () => {
+  it.each([0.5, 1.0, 0.7])('beta %s', (beta) => {
+    const tiny = 1e-150, huge = 1e150;
+    const p = [[0, 0], [tiny, tiny], [huge, tiny], [huge, huge]];
+    const cr = new CatmullRomSpline(p, { beta }), tps = new ThreePointSpline(p, { beta });
+    for (const w of [0.25, 0.5, 0.75]) {
+      const a = catmullRomRecursiveAt(p[0]!, p[1]!, p[2]!, p[3]!, w, beta);
+      const b = threePointRecursiveAt(p[0]!, p[1]!, p[2]!, w, beta);
+      expect([...a, ...b].every(Number.isFinite), `${beta} ${w}`).toBe(true);
+      const ca = cr.segments[1]!.positionAt(w), tb = tps.segments[1]!.positionAt(w);
+      expect(maxAbsOf(a.map((x, i) => (x - ca[i]!) / huge)), `${beta} ${w}`).toBeLessThanOrEqual(1e-12);
+      expect(maxAbsOf(b.map((x, i) => (x - tb[i]!) / huge)), `${beta} ${w}`).toBeLessThanOrEqual(1e-12);
+    }
+  });
+});
+
 describe('package', () => {
   it('has the statuses of include/threepoint/status.hpp, in its order', () => {
     const hpp = readFileSync(new URL('../../include/threepoint/status.hpp', import.meta.url), 'utf8');

@@ -162,15 +162,15 @@ class Curve:
         With ``out=`` (a C-contiguous, writeable array of that shape and the curve's dtype) the
         points are written there and ``out`` is returned: no allocation, for repeated sampling.
         ``workers``: threads that share the work (each writes its own run of segments; the values
-        are the same bit for bit). ``None``: one per core, for outputs of at least 4 MiB per
-        thread, so large outputs are written at the memory's speed rather than one core's; ``1``:
-        the calling thread only. The GIL is released either way.
+        are the same bit for bit), at most 256. ``None``: one per core. An output is split only
+        into shares of at least 4 MiB, so large outputs are written at the memory's speed rather
+        than one core's; ``1``: the calling thread only. The GIL is released either way.
         """
         n = _args.as_index(per_segment, "per_segment")
         d = _args.as_index(derivative, "derivative")
         k = 0 if workers is None else _args.as_index(workers, "workers")
-        if workers is not None and not 1 <= k <= 1024:
-            raise ValueError(f"workers: must be None or an integer from 1 to 1024, got {k}")
+        if workers is not None and not 1 <= k <= 256:
+            raise ValueError(f"workers: must be None or an integer from 1 to 256, got {k}")
         if out is None:
             return self._c.sample(n, d, bool(return_t), k)
         if not isinstance(out, np.ndarray):

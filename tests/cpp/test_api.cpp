@@ -397,23 +397,61 @@ TEST(Api, OneShotAtExtremeScalesFloat) {
   }
 }
 
-// normal_squares on the bits is the comparison it replaces, for every kind of value.
+// all_within on the bits is the comparison it replaces, for every kind of value, one, two or three
+// arguments, and the bounds it is used with.
 template <class T>
-void expect_normal_squares_is_the_comparison() {
+void expect_all_within_is_the_comparison() {
   using L = std::numeric_limits<T>;
+  const T band = detail::pow2<T>((L::min_exponent - 1) / 2);
   const T vals[] = {T(0), -T(0), L::denorm_min(), std::nextafter(L::min(), T(0)), L::min(),
-                    std::nextafter(L::min(), T(1)), T(1), T(0.5), std::nextafter(L::max(), T(0)), L::max(),
+                    std::nextafter(L::min(), T(1)), std::nextafter(band, T(0)), band, T(0.5), T(1),
+                    T(1) / band, std::nextafter(T(1) / band, L::infinity()), std::nextafter(L::max(), T(0)), L::max(),
                     L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN(), -L::min(), T(-1), -L::max()};
-  for (T x : vals)
-    for (T y : vals) {
-      const bool want = std::min(x, y) >= L::min() && std::max(x, y) <= L::max() && x == x && y == y;
-      EXPECT_EQ(detail::normal_squares(x, y), want) << x << " " << y;
+  for (auto [lo, hi] : {std::pair<T, T>{L::min(), L::max()}, {band, T(1) / band}, {T(0.5), T(1)}}) {
+    auto in = [&](T v) { return v >= lo && v <= hi; };
+    for (T x : vals) {
+      EXPECT_EQ(detail::all_within(lo, hi, x), in(x)) << x;
+      for (T y : vals) {
+        EXPECT_EQ(detail::all_within(lo, hi, x, y), in(x) && in(y)) << x << " " << y;
+        for (T z : {T(1), L::min(), L::denorm_min(), L::infinity(), L::quiet_NaN()})
+          EXPECT_EQ(detail::all_within(lo, hi, x, y, z), in(x) && in(y) && in(z)) << x << " " << y << " " << z;
+      }
     }
+  }
+  EXPECT_EQ(band * band, L::min());  // so that a quotient of two squares within the band is normal
 }
-TEST(Api, NormalSquaresIsTheComparison) {
-  expect_normal_squares_is_the_comparison<float>();
-  expect_normal_squares_is_the_comparison<double>();
-  expect_normal_squares_is_the_comparison<long double>();
+TEST(Api, AllWithinIsTheComparison) {
+  expect_all_within_is_the_comparison<float>();
+  expect_all_within_is_the_comparison<double>();
+  expect_all_within_is_the_comparison<long double>();
+}
+
+// Chords of very different lengths: both squares normal, their quotient not (regression: recursive
+// TPS gave inf and NaN). The one-shot point is the curve's, relative to the segment's size.
+template <class T>
+void expect_one_shot_across_scales(T tiny, T huge) {
+  const std::vector<pt<T, 2>> p{{{0, 0}}, {{tiny, tiny}}, {{huge, tiny}}, {{huge, huge}}};
+  for (T beta : {T(0.5), T(1), T(0.7)}) {
+    spline<T, 2> g;
+    g.points = p;
+    g.param = parameterization<T>::power(beta);
+    g.rule = tangent_rule::three_point;
+    const auto tps = g.build();
+    g.rule = tangent_rule::catmull_rom;
+    const auto cr = g.build();
+    for (T w : {T(0.25), T(0.5), T(0.75)}) {
+      const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
+      const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
+      ASSERT_TRUE(all_finite(b) && all_finite(a)) << tiny << " " << huge << " " << beta;
+      const T tol = std::is_same_v<T, float> ? T(1e-5) : T(1e-12);
+      EXPECT_LE(max_abs((T(1) / huge) * (b - tps.segments()[1].position_at(w))), tol) << beta << " " << w;
+      EXPECT_LE(max_abs((T(1) / huge) * (a - cr.segments()[1].position_at(w))), tol) << beta << " " << w;
+    }
+  }
+}
+TEST(Api, OneShotAcrossScales) {
+  expect_one_shot_across_scales<float>(2e-19f, 1e19f);
+  expect_one_shot_across_scales<double>(1e-150, 1e150);
 }
 
 // The default parameterisation is each rule's classic one: TPS alpha = 1, CR alpha = 0.5 (eq. 3).

@@ -59,8 +59,10 @@ def test_sample_into_a_callers_array(dtype):
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
 def test_sample_on_several_threads_is_the_same(dtype):
-    # 6,000 segments x 100 x 3 values: 14 MB in float64, so the default splits it across the cores
-    pts = np.random.default_rng(7).uniform(-100, 100, (6001, 3)).astype(dtype)
+    # 6,000 segments x 100 x 3 values: 14 MB in float64; float32 twice the points (the same bytes),
+    # so that the default splits both across the cores
+    n = 6001 if dtype == np.float64 else 12001
+    pts = np.random.default_rng(7).uniform(-100, 100, (n, 3)).astype(dtype)
     pts[300] = pts[301]  # a skipped segment
     c = tp.CatmullRomSpline(pts, beta=0.5)
     one = c.sample(100, workers=1)
@@ -77,8 +79,8 @@ def test_sample_on_several_threads_is_the_same(dtype):
 
 def test_workers_is_checked():
     c = tp.ThreePointSpline(np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0]]))
-    for bad in (0, -1, 1025):
-        with pytest.raises(ValueError, match=r"workers: must be None or an integer from 1 to 1024, got"):
+    for bad in (0, -1, 257):
+        with pytest.raises(ValueError, match=r"workers: must be None or an integer from 1 to 256, got"):
             c.sample(10, workers=bad)
     with pytest.raises(TypeError, match="workers: must be an integer"):
         c.sample(10, workers=1.5)
