@@ -350,51 +350,45 @@ TEST(Api, AccelerationOfTinySegmentsIsFinite) {
 }  // namespace
 
 namespace {
-// One-shot forms keep their accuracy at extreme scales (the curve is scale-covariant).
+// The one-shot points of segment 1 of p (4 points) are the curve's, to tol of `scale` (the curve is
+// scale-covariant, so extreme scales keep the accuracy), all finite.
+template <class T, int N>
+void expect_one_shot_is_the_curve(const std::vector<pt<T, N>>& p, T beta, T scale, T tol) {
+  spline<T, N> g;
+  g.points = p;
+  g.param = parameterization<T>::power(beta);
+  g.rule = tangent_rule::catmull_rom;
+  const auto cr = g.build();
+  g.rule = tangent_rule::three_point;
+  const auto tps = g.build();
+  for (T w : {T(0.25), T(0.5), T(0.75)}) {
+    const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
+    const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
+    ASSERT_TRUE(all_finite(a) && all_finite(b)) << scale << " " << beta << " " << w;
+    EXPECT_LE(max_abs((T(1) / scale) * (a - cr.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
+    EXPECT_LE(max_abs((T(1) / scale) * (b - tps.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
+  }
+}
+template <class T, int N>
+std::vector<pt<T, N>> scaled(const std::vector<pt<T, N>>& unit, T lambda) {
+  std::vector<pt<T, N>> p;
+  for (const auto& x : unit) p.push_back(lambda * x);
+  return p;
+}
+
+// One-shot forms keep their accuracy at extreme scales.
 TEST(Api, OneShotAtExtremeScales) {
   const std::vector<pt<double, 2>> unit{{{0, 0}}, {{1, 0}}, {{1, 1}}, {{0, 1}}};
-  for (double lambda : {1e-160, 1e-300, 1.0, 1e155}) {
-    for (double beta : {0.5, 1.0}) {
-      std::vector<pt<double, 2>> p;
-      for (const auto& x : unit) p.push_back(lambda * x);
-      spline<double, 2> g;
-      g.points = p;
-      g.param = parameterization<double>::power(beta);
-      g.rule = tangent_rule::catmull_rom;
-      const auto cr = g.build();
-      g.rule = tangent_rule::three_point;
-      const auto tps = g.build();
-      for (double w : {0.25, 0.5, 0.75}) {
-        const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
-        const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
-        EXPECT_LE(max_abs((1 / lambda) * (a - cr.segments()[1].position_at(w))), 1e-13) << lambda << " " << beta;
-        EXPECT_LE(max_abs((1 / lambda) * (b - tps.segments()[1].position_at(w))), 1e-13) << lambda << " " << beta;
-      }
-    }
-  }
+  for (double lambda : {1e-160, 1e-300, 1.0, 1e155})
+    for (double beta : {0.5, 1.0}) expect_one_shot_is_the_curve(scaled(unit, lambda), beta, lambda, 1e-13);
 }
 
 // The same in float, where the squared chords leave the normal range sooner (1e-20 squared is
 // subnormal, 3e19 squared overflows): the fast path's integer range test sends them to the scaled one.
 TEST(Api, OneShotAtExtremeScalesFloat) {
   const std::vector<pt<float, 3>> unit{{{0, 0, 0}}, {{1, 0, 0.5f}}, {{1, 1, 0}}, {{0, 1, 0.25f}}};
-  for (float lambda : {1e-30f, 1e-20f, 1.0f, 1e19f, 3e19f}) {
-    std::vector<pt<float, 3>> p;
-    for (const auto& x : unit) p.push_back(lambda * x);
-    spline<float, 3> g;
-    g.points = p;
-    g.param = parameterization<float>::power(0.5f);
-    g.rule = tangent_rule::catmull_rom;
-    const auto cr = g.build();
-    g.rule = tangent_rule::three_point;
-    const auto tps = g.build();
-    for (float w : {0.25f, 0.5f, 0.75f}) {
-      const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, 0.5f);
-      const auto b = three_point_recursive_at(p[0], p[1], p[2], w, 0.5f);
-      EXPECT_LE(max_abs((1 / lambda) * (a - cr.segments()[1].position_at(w))), 1e-5f) << lambda;
-      EXPECT_LE(max_abs((1 / lambda) * (b - tps.segments()[1].position_at(w))), 1e-5f) << lambda;
-    }
-  }
+  for (float lambda : {1e-30f, 1e-20f, 1.0f, 1e19f, 3e19f})
+    expect_one_shot_is_the_curve(scaled(unit, lambda), 0.5f, lambda, 1e-5f);
 }
 
 // all_within on the bits is the comparison it replaces, for every kind of value, one, two or three
@@ -427,31 +421,14 @@ TEST(Api, AllWithinIsTheComparison) {
 }
 
 // Chords of very different lengths: both squares normal, their quotient not (regression: recursive
-// TPS gave inf and NaN). The one-shot point is the curve's, relative to the segment's size.
-template <class T>
-void expect_one_shot_across_scales(T tiny, T huge) {
-  const std::vector<pt<T, 2>> p{{{0, 0}}, {{tiny, tiny}}, {{huge, tiny}}, {{huge, huge}}};
-  for (T beta : {T(0.5), T(1), T(0.7)}) {
-    spline<T, 2> g;
-    g.points = p;
-    g.param = parameterization<T>::power(beta);
-    g.rule = tangent_rule::three_point;
-    const auto tps = g.build();
-    g.rule = tangent_rule::catmull_rom;
-    const auto cr = g.build();
-    for (T w : {T(0.25), T(0.5), T(0.75)}) {
-      const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
-      const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
-      ASSERT_TRUE(all_finite(b) && all_finite(a)) << tiny << " " << huge << " " << beta;
-      const T tol = std::is_same_v<T, float> ? T(1e-5) : T(1e-12);
-      EXPECT_LE(max_abs((T(1) / huge) * (b - tps.segments()[1].position_at(w))), tol) << beta << " " << w;
-      EXPECT_LE(max_abs((T(1) / huge) * (a - cr.segments()[1].position_at(w))), tol) << beta << " " << w;
-    }
-  }
-}
+// TPS gave inf and NaN, centripetal CR overflowed at beta = 1).
 TEST(Api, OneShotAcrossScales) {
-  expect_one_shot_across_scales<float>(2e-19f, 1e19f);
-  expect_one_shot_across_scales<double>(1e-150, 1e150);
+  const std::vector<pt<float, 2>> pf{{{0, 0}}, {{2e-19f, 2e-19f}}, {{1e19f, 2e-19f}}, {{1e19f, 1e19f}}};
+  const std::vector<pt<double, 2>> pd{{{0, 0}}, {{1e-150, 1e-150}}, {{1e150, 1e-150}}, {{1e150, 1e150}}};
+  for (double beta : {0.5, 1.0, 0.7}) {
+    expect_one_shot_is_the_curve(pf, float(beta), 1e19f, 1e-5f);
+    expect_one_shot_is_the_curve(pd, beta, 1e150, 1e-12);
+  }
 }
 
 // The default parameterisation is each rule's classic one: TPS alpha = 1, CR alpha = 0.5 (eq. 3).
