@@ -231,35 +231,13 @@ double stream_store_seconds(T* out, std::size_t count, int repeats) {
     T* o = out;
     const T one = T(1);
 #ifdef THREEPOINT_X86
-#if defined(__AVX512F__)
-    constexpr std::size_t width = 64;
-#elif defined(__AVX__)
-    constexpr std::size_t width = 32;
-#else
-    constexpr std::size_t width = 16;
-#endif
-    constexpr std::size_t lanes = width / sizeof(T);
+    // the sampler's own store (curve.hpp), from a vector of ones
+    constexpr std::size_t width = detail::stream_bytes, lanes = width / sizeof(T);
+    alignas(64) T ones[lanes];
+    std::fill(ones, ones + lanes, one);
     std::size_t i = 0;
     while (i < count && (reinterpret_cast<std::uintptr_t>(o + i) % width)) o[i++] = one;
-    for (; i + lanes <= count; i += lanes) {
-      if constexpr (sizeof(T) == 8) {
-#if defined(__AVX512F__)
-        _mm512_stream_pd(reinterpret_cast<double*>(o + i), _mm512_set1_pd(1.0));
-#elif defined(__AVX__)
-        _mm256_stream_pd(reinterpret_cast<double*>(o + i), _mm256_set1_pd(1.0));
-#else
-        _mm_stream_pd(reinterpret_cast<double*>(o + i), _mm_set1_pd(1.0));
-#endif
-      } else {
-#if defined(__AVX512F__)
-        _mm512_stream_ps(reinterpret_cast<float*>(o + i), _mm512_set1_ps(1.0f));
-#elif defined(__AVX__)
-        _mm256_stream_ps(reinterpret_cast<float*>(o + i), _mm256_set1_ps(1.0f));
-#else
-        _mm_stream_ps(reinterpret_cast<float*>(o + i), _mm_set1_ps(1.0f));
-#endif
-      }
-    }
+    for (; i + lanes <= count; i += lanes) detail::stream_store(o + i, ones);
     for (; i < count; ++i) o[i] = one;
     _mm_sfence();
 #else

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "bounds.hpp"
@@ -23,6 +24,41 @@
 #endif
 
 namespace threepoint {
+
+#if defined(__SSE2__)
+namespace detail {
+// The widest streaming (non-temporal) store the target has, in bytes, and one such store of the
+// values at src (any alignment) to dst (aligned to stream_bytes). float or double.
+#if defined(__AVX512F__)
+inline constexpr std::size_t stream_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t stream_bytes = 32;
+#else
+inline constexpr std::size_t stream_bytes = 16;
+#endif
+template <class T>
+inline void stream_store(T* dst, const T* src) noexcept {
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "streaming stores take float or double");
+  if constexpr (std::is_same_v<T, double>) {
+#if defined(__AVX512F__)
+    _mm512_stream_pd(dst, _mm512_loadu_pd(src));
+#elif defined(__AVX__)
+    _mm256_stream_pd(dst, _mm256_loadu_pd(src));
+#else
+    _mm_stream_pd(dst, _mm_loadu_pd(src));
+#endif
+  } else {
+#if defined(__AVX512F__)
+    _mm512_stream_ps(dst, _mm512_loadu_ps(src));
+#elif defined(__AVX__)
+    _mm256_stream_ps(dst, _mm256_loadu_ps(src));
+#else
+    _mm_stream_ps(dst, _mm_loadu_ps(src));
+#endif
+  }
+}
+}  // namespace detail
+#endif
 
 template <class T, int N>
 class curve {
@@ -215,7 +251,8 @@ class curve {
   // whether the whole output is large enough for streaming stores
   bool streams(std::size_t per_segment) const noexcept {
 #if defined(__SSE2__)
-    return sizeof(T) <= 8 && sample_count(per_segment) * N * sizeof(T) >= streaming_store_bytes;
+    return (std::is_same_v<T, float> || std::is_same_v<T, double>) &&
+           sample_count(per_segment) * N * sizeof(T) >= streaming_store_bytes;
 #else
     (void)per_segment;
     return false;
@@ -226,7 +263,8 @@ class curve {
                    bool stream) const noexcept {
     const T step = T(1) / static_cast<T>(per_segment);
 #if defined(__SSE2__)
-    if (stream) return sample_streaming(first, last, per_segment, step, derivative, out + first * per_segment * N);
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>)
+      if (stream) return sample_streaming(first, last, per_segment, step, derivative, out + first * per_segment * N);
 #else
     (void)stream;
 #endif
@@ -277,31 +315,7 @@ class curve {
     for (; i < fill && head > 0; ++i, --head) dst[i] = tile[i];
     if (head == 0) {
       const std::size_t lines_end = i + (fill - i) / line * line;
-#if defined(__AVX512F__)
-      for (; i < lines_end; i += line) {
-        if constexpr (sizeof(T) == 8) {
-          _mm512_stream_pd(reinterpret_cast<double*>(dst + i), _mm512_loadu_pd(reinterpret_cast<const double*>(tile + i)));
-        } else {
-          _mm512_stream_ps(reinterpret_cast<float*>(dst + i), _mm512_loadu_ps(reinterpret_cast<const float*>(tile + i)));
-        }
-      }
-#elif defined(__AVX__)
-      for (; i < lines_end; i += 32 / sizeof(T)) {
-        if constexpr (sizeof(T) == 8) {
-          _mm256_stream_pd(reinterpret_cast<double*>(dst + i), _mm256_loadu_pd(reinterpret_cast<const double*>(tile + i)));
-        } else {
-          _mm256_stream_ps(reinterpret_cast<float*>(dst + i), _mm256_loadu_ps(reinterpret_cast<const float*>(tile + i)));
-        }
-      }
-#else
-      for (; i < lines_end; i += 16 / sizeof(T)) {
-        if constexpr (sizeof(T) == 8) {
-          _mm_stream_pd(reinterpret_cast<double*>(dst + i), _mm_loadu_pd(reinterpret_cast<const double*>(tile + i)));
-        } else {
-          _mm_stream_ps(reinterpret_cast<float*>(dst + i), _mm_loadu_ps(reinterpret_cast<const float*>(tile + i)));
-        }
-      }
-#endif
+      for (; i < lines_end; i += detail::stream_bytes / sizeof(T)) detail::stream_store(dst + i, tile + i);
     }
     const std::size_t rest = fill - i;
     for (std::size_t j = 0; j < rest; ++j) tile[j] = tile[i + j];
