@@ -74,18 +74,23 @@ const char* tname(float) { return "float"; }
 const char* tname(double) { return "double"; }
 
 // ---- 1. Table 1: one-shot evaluation -----------------------------------------------------------
-enum class method { uniform_cr, uniform_tps, centripetal_cr, recursive_tps };
+// centripetal_cr_eq9: the same curve from its three knot intervals as eq. (9) reads (six roots, four
+// divisions), beside the library's knot ratios (four roots, two divisions), for comparison with the
+// paper's Table 1, whose implementation is not given.
+enum class method { uniform_cr, uniform_tps, centripetal_cr, centripetal_cr_eq9, recursive_tps };
 const char* method_name(method m) {
   switch (m) {
     case method::uniform_cr: return "uniform CR";
     case method::uniform_tps: return "uniform TPS";
     case method::centripetal_cr: return "centripetal CR";
+    case method::centripetal_cr_eq9: return "centripetal CR (eq. 9)";
     case method::recursive_tps: return "recursive TPS";
   }
   return "";
 }
-int paper_percent(method m) {  // Table 1, relative to centripetal CR
+int paper_percent(method m) {  // Table 1, relative to centripetal CR (-1: not in the paper)
   switch (m) {
+    case method::centripetal_cr_eq9: return -1;
     case method::uniform_cr: return 65;
     case method::uniform_tps: return 45;
     case method::centripetal_cr: return 100;
@@ -94,56 +99,69 @@ int paper_percent(method m) {  // Table 1, relative to centripetal CR
   return 0;
 }
 
-// One point from its control points alone. The empty asm hides the segment index from the
-// compiler, so it loads the control points again for every point and cannot keep anything
-// computed from them from one point to the next (the same for every method).
+// One point from its control points alone. The empty asm hides the address of the control points
+// from the compiler, so it loads them again for every point and cannot keep anything computed from
+// them from one point to the next (the same for every method).
 template <method M, class T, int N>
-inline point<T, N> one_point(const std::vector<point<T, N>>& pts, std::size_t r, T u, T ab) {
+inline point<T, N> one_point(const point<T, N>* q, T u, T ab) {
 #if defined(__GNUC__)
-  asm volatile("" : "+r"(r));
+  asm volatile("" : "+r"(q));
 #endif
-  if constexpr (M == method::uniform_cr) return catmull_rom_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
-  if constexpr (M == method::uniform_tps) return three_point_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
-  if constexpr (M == method::centripetal_cr)
-    return catmull_rom_recursive_at(pts[r - 1], pts[r], pts[r + 1], pts[r + 2], u, ab);
-  if constexpr (M == method::recursive_tps) return three_point_recursive_at(pts[r - 1], pts[r], pts[r + 1], u, ab);
+  if constexpr (M == method::uniform_cr) return catmull_rom_at(q[0], q[1], q[2], q[3], u, ab);
+  if constexpr (M == method::uniform_tps) return three_point_at(q[0], q[1], q[2], u, ab);
+  if constexpr (M == method::centripetal_cr) return catmull_rom_recursive_at(q[0], q[1], q[2], q[3], u, ab);
+  if constexpr (M == method::centripetal_cr_eq9)
+    return detail::catmull_rom_recursive_from_knots(q[0], q[1], q[2], q[3], u, ab);
+  if constexpr (M == method::recursive_tps) return three_point_recursive_at(q[0], q[1], q[2], u, ab);
 }
 
+// Keeps every coordinate of a result alive without adding work: an empty asm that takes each one
+// in a register (the idiom of Google Benchmark's DoNotOptimize). Without GNU asm, they are summed.
+template <class T, int N>
+inline void keep(const point<T, N>& f, point<T, N>& sum) {
+#if defined(__GNUC__)
+  (void)sum;
+  for (int j = 0; j < N; ++j) asm volatile("" : : "x"(f.v[j]));
+#else
+  sum = sum + f;
+#endif
+}
+
+// Every method inlined into its loop (GCC's inliner otherwise decides per instantiation).
+#if defined(__GNUC__)
+#define THREEPOINT_BENCH_FLATTEN __attribute__((flatten))
+#else
+#define THREEPOINT_BENCH_FLATTEN
+#endif
 template <method M, class T, int N>
-double one_shot(const std::vector<point<T, N>>& pts, std::size_t per) {
-  const T step = T(1) / static_cast<T>(per), ab = T(0.5);
-  // two accumulators, so that the sum's latency hides less of the evaluation's cost; the index i
-  // counted in T (exact) so that u = i step costs no integer conversion
-  point<T, N> acc0{}, acc1{};
+THREEPOINT_BENCH_FLATTEN double one_shot(const std::vector<point<T, N>>& pts, const std::vector<T>& ws) {
+  const T ab = T(0.5);
+  point<T, N> sum{};
   for (std::size_t r = 1; r + 2 < pts.size(); ++r) {
-    std::size_t i = 0;
-    T fi = 0;
-    for (; i + 2 <= per; i += 2, fi += T(2)) {
-      acc0 = acc0 + one_point<M>(pts, r, fi * step, ab);
-      acc1 = acc1 + one_point<M>(pts, r, (fi + T(1)) * step, ab);
-    }
-    if (i < per) acc0 = acc0 + one_point<M>(pts, r, fi * step, ab);
+    const point<T, N>* q = &pts[r - 1];
+    for (const T w : ws) keep(one_point<M>(q, w, ab), sum);
   }
-  // every coordinate, so that none of them is optimised away
-  double sum = 0;
-  for (int j = 0; j < N; ++j) sum += static_cast<double>(acc0[j] + acc1[j]);
-  return sum;
+  double total = 0;
+  for (int j = 0; j < N; ++j) total += static_cast<double>(sum[j]);
+  return total;
 }
 
 template <class T, int N>
-double one_shot(method m, const std::vector<point<T, N>>& pts, std::size_t per) {
+double one_shot(method m, const std::vector<point<T, N>>& pts, const std::vector<T>& ws) {
   switch (m) {
-    case method::uniform_cr: return one_shot<method::uniform_cr>(pts, per);
-    case method::uniform_tps: return one_shot<method::uniform_tps>(pts, per);
-    case method::centripetal_cr: return one_shot<method::centripetal_cr>(pts, per);
+    case method::uniform_cr: return one_shot<method::uniform_cr>(pts, ws);
+    case method::uniform_tps: return one_shot<method::uniform_tps>(pts, ws);
+    case method::centripetal_cr: return one_shot<method::centripetal_cr>(pts, ws);
+    case method::centripetal_cr_eq9: return one_shot<method::centripetal_cr_eq9>(pts, ws);
     case method::recursive_tps: break;
   }
-  return one_shot<method::recursive_tps>(pts, per);
+  return one_shot<method::recursive_tps>(pts, ws);
 }
 
 // What the divider alone costs: ns per square root and per division of T at full throughput (eight
 // independent chains, scalar instructions). Recursive TPS needs 1 division and 2 roots per point,
-// centripetal CR 4 and 6, so these give each method's floor on this machine.
+// centripetal CR 2 (4 in float) and 4, eq. (9) as it reads 4 and 6, so these give each method's
+// floor on this machine.
 struct divider_cost {
   double sqrt_ns, div_ns;
 };
@@ -187,38 +205,52 @@ template <class T, int N>
 void table1(const settings& s) {
   const auto pts = random_points<T, N>(s.points, 1);
   const double count = double(s.points - 3) * double(s.per_segment);
-  double secs[4];
-  const method all[4] = {method::uniform_cr, method::uniform_tps, method::centripetal_cr, method::recursive_tps};
-  for (int k = 0; k < 4; ++k)
-    secs[k] = best_of(s.repeats, [&] { g_sink = g_sink + one_shot<T, N>(all[k], pts, s.per_segment); });
+  constexpr int methods = 5;
+  const method all[methods] = {method::uniform_cr, method::uniform_tps, method::centripetal_cr,
+                               method::centripetal_cr_eq9, method::recursive_tps};
+  constexpr int ucr = 0, utps = 1, ccr = 2, eq9 = 3, rtps = 4;
+  std::vector<T> ws(s.per_segment);  // the segment parameters i / per, the same in every segment
+  for (std::size_t i = 0; i < ws.size(); ++i) ws[i] = static_cast<T>(i) / static_cast<T>(s.per_segment);
+  double secs[methods];
+  for (int k = 0; k < methods; ++k)
+    secs[k] = best_of(s.repeats, [&] { g_sink = g_sink + one_shot<T, N>(all[k], pts, ws); });
   std::printf("\nTable 1, one-shot evaluation (%s, %d-D): %zu control points x %zu per segment, alpha = beta = 0.5\n",
               tname(T{}), N, s.points, s.per_segment);
-  std::printf("  %-16s %10s %14s %12s %8s\n", "method", "ns/point", "points/s", "vs centr. CR", "paper");
-  for (int k = 0; k < 4; ++k) {
-    const double ns = secs[k] / count * 1e9, ratio = secs[k] / secs[2];
-    std::printf("  %-16s %10.3f %14.3e %11.0f%% %7d%%\n", method_name(all[k]), ns, count / secs[k], 100 * ratio,
-                paper_percent(all[k]));
-    char buf[256];
+  std::printf("  %-23s %10s %14s %12s %8s\n", "method", "ns/point", "points/s", "vs centr. CR", "paper");
+  for (int k = 0; k < methods; ++k) {
+    const double ns = secs[k] / count * 1e9, ratio = secs[k] / secs[ccr], eq9_ratio = secs[k] / secs[eq9];
+    char paper[16] = "-";
+    if (paper_percent(all[k]) >= 0) std::snprintf(paper, sizeof paper, "%d%%", paper_percent(all[k]));
+    std::printf("  %-23s %10.3f %14.3e %11.0f%% %8s\n", method_name(all[k]), ns, count / secs[k], 100 * ratio, paper);
+    char buf[320];
     std::snprintf(buf, sizeof buf,
                   "{\"kind\":\"table1\",\"scalar\":\"%s\",\"dim\":%d,\"method\":\"%s\",\"ns_per_point\":%.6g,"
-                  "\"ratio_to_centripetal_cr\":%.6g,\"paper_percent\":%d}",
-                  tname(T{}), N, method_name(all[k]), ns, ratio, paper_percent(all[k]));
+                  "\"ratio_to_centripetal_cr\":%.6g,\"ratio_to_centripetal_cr_eq9\":%.6g,\"paper_percent\":%d}",
+                  tname(T{}), N, method_name(all[k]), ns, ratio, eq9_ratio, paper_percent(all[k]));
     record(buf);
   }
-  const double r_tps = secs[3] / secs[2];
-  const bool order = secs[1] < secs[0];
+  const double r_tps = secs[rtps] / secs[ccr];
+  const bool order = secs[utps] < secs[ucr];
   std::printf("  target: recursive TPS <= 0.35 of centripetal CR: %.2f -> %s; uniform TPS below uniform CR: %s\n",
               r_tps, r_tps <= 0.35 ? "MET" : "NOT MET", order ? "MET" : "NOT MET");
+  std::printf("  (recursive TPS against centripetal CR from its three knot intervals as eq. (9) reads: %.2f)\n",
+              secs[rtps] / secs[eq9]);
   const divider_cost dc = divider_once<T>();
-  const double tps_div = dc.div_ns + 2 * dc.sqrt_ns, cr_div = 4 * dc.div_ns + 6 * dc.sqrt_ns;
+  // catmull_rom_recursive_at: 4 roots, and 2 divisions wider than float, 4 in float (oneshot.hpp)
+  const int cr_divisions = sizeof(T) > sizeof(float) ? 2 : 4;
+  const double tps_div = dc.div_ns + 2 * dc.sqrt_ns, cr_div = cr_divisions * dc.div_ns + 4 * dc.sqrt_ns,
+               eq9_div = 4 * dc.div_ns + 6 * dc.sqrt_ns;
   std::printf("  the divider alone (%s: %.3f ns per root, %.3f per division at full throughput): recursive TPS's 1 + 2 "
-              "take %.3f ns, centripetal CR's 4 + 6 %.3f ns (a floor of %.2f for the ratio)\n",
-              tname(T{}), dc.sqrt_ns, dc.div_ns, tps_div, cr_div, tps_div / cr_div);
-  char buf[256];
+              "take %.3f ns, centripetal CR's %d + 4 %.3f ns (a floor of %.2f for the ratio), eq. (9)'s 4 + 6 %.3f ns "
+              "(%.2f)\n",
+              tname(T{}), dc.sqrt_ns, dc.div_ns, tps_div, cr_divisions, cr_div, tps_div / cr_div, eq9_div,
+              tps_div / eq9_div);
+  char buf[320];
   std::snprintf(buf, sizeof buf,
                 "{\"kind\":\"divider\",\"scalar\":\"%s\",\"dim\":%d,\"sqrt_ns\":%.6g,\"div_ns\":%.6g,"
-                "\"recursive_tps_ns\":%.6g,\"centripetal_cr_ns\":%.6g}",
-                tname(T{}), N, dc.sqrt_ns, dc.div_ns, tps_div, cr_div);
+                "\"recursive_tps_ns\":%.6g,\"centripetal_cr_ns\":%.6g,\"centripetal_cr_divisions\":%d,"
+                "\"centripetal_cr_eq9_ns\":%.6g}",
+                tname(T{}), N, dc.sqrt_ns, dc.div_ns, tps_div, cr_div, cr_divisions, eq9_div);
   record(buf);
 }
 

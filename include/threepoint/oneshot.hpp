@@ -80,17 +80,35 @@ inline bool all_within(T lo, T hi, T x, More... more) noexcept {
     return x >= lo && x <= hi && ((T(more) >= lo && T(more) <= hi) && ...);
   }
 }
+// The band [sqrt(min), 1 / sqrt(min)] of squared chord lengths (2^-63 to 2^63 in float) taken by the
+// fast paths: any product or quotient of two numbers within it is a normal number.
+template <class T>
+constexpr T square_band() noexcept {
+  return pow2<T>((std::numeric_limits<T>::min_exponent - 1) / 2);
+}
 // Whether every argument is a normal, finite, positive number.
 template <class T, class... More>
 inline bool normal_positive(T x, More... more) noexcept {
   return all_within(std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), x, more...);
 }
+// The Hermite weights of eq. (2) / (3) with two products where the factored forms take six:
+// H11 = w^3 - w^2, H10 = w (1 - w)^2 = H11 + (w - w^2), H01 = w^2 (3 - 2w) = w^2 - 2 H11.
+template <class T>
+struct hermite_weights {
+  T h10, h11, h01;
+  explicit hermite_weights(T w) noexcept {
+    const T w2 = w * w;
+    h11 = w2 * w - w2;
+    h10 = h11 + (w - w2);
+    h01 = w2 - T(2) * h11;
+  }
+};
 // F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
 template <class T, int N>
 point<T, N> hermite_point(const point<T, N>& p0, const point<T, N>& d, const point<T, N>& a, const point<T, N>& b,
                           T w) noexcept {
-  const T w2 = w * w, omw = T(1) - w;
-  const T h10 = w * omw * omw, h11 = w2 * (w - T(1)), h01 = w2 * (T(3) - T(2) * w);
+  const hermite_weights<T> hw(w);
+  const T h10 = hw.h10, h11 = hw.h11, h01 = hw.h01;
   point<T, N> f{};
   for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + h10 * a.v[i] + h11 * b.v[i] + h01 * d.v[i];
   return f;
@@ -147,9 +165,9 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   const point<T, N> d0 = p0 - pm, d = p1 - p0;
   // s_r / s_{r-1} = (|D_{r+1,r}|^2 / |D_{r,r-1}|^2)^(beta/2): one quotient, one power (eq. 10's factor)
   const T dd0 = dot(d0, d0), dd1 = dot(d, d);
-  // Squares within [sqrt(min), 1 / sqrt(min)] (2^-63 to 2^63 in float) have a normal quotient; the
-  // others (chords tiny, huge, or of very different lengths) take the scaled norms.
-  constexpr T band = detail::pow2<T>((std::numeric_limits<T>::min_exponent - 1) / 2);
+  // Squares within the band have a normal quotient; the others (chords tiny, huge, or of very
+  // different lengths) take the scaled norms.
+  constexpr T band = detail::square_band<T>();
   T k;
   if (detail::all_within(band, T(1) / band, dd0, dd1)) {
     const T ratio = dd1 / dd0;
@@ -161,8 +179,7 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, so that only one product and one sum wait for the divisions.
-  const T omw = T(1) - w;
-  const T a = w * omw * omw, b = w * w * (T(2) - w), ka = k * a;
+  const T b = w * w * (T(2) - w), a = w - b, ka = k * a;  // a = w (1 - w)^2 = w - b: two products fewer
   point<T, N> f{};
   for (int i = 0; i < N; ++i) f.v[i] = (p0.v[i] + b * d.v[i]) + ka * d0.v[i];
   return f;
@@ -188,30 +205,99 @@ THREEPOINT_COLD point<T, N> catmull_rom_recursive_coincident(const point<T, N>& 
 }
 }  // namespace detail
 
+namespace detail {
+// P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2: the Hermite form of eq. (3) with the
+// tangents a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per difference vector.
+template <class T, int N>
+inline point<T, N> catmull_rom_weighted(const point<T, N>& p0, const point<T, N>& d0, const point<T, N>& d,
+                                        const point<T, N>& d2, T a0, T a1, T b1, T b2, T w) noexcept {
+  const hermite_weights<T> hw(w);
+  const T cd = hw.h01 + hw.h10 * a1 + hw.h11 * b1, c0 = hw.h10 * a0, c2 = hw.h11 * b2;
+  point<T, N> f{};
+  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + cd * d.v[i] + c0 * d0.v[i] + c2 * d2.v[i];
+  return f;
+}
+// Recursive CR from its three knot intervals, as eq. (9) reads: s = |D|^beta from the scaled norms
+// (any scale), a coincident neighbour as under `extend`, then the tangents with q = D / s
+// multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2). At beta = 0.5 this
+// takes six roots and four divisions, where catmull_rom_recursive_at's knot ratios take four and two.
+template <class T, int N>
+inline point<T, N> catmull_rom_recursive_from_knots(const point<T, N>& pm, const point<T, N>& p0,
+                                                    const point<T, N>& p1, const point<T, N>& p2, T w,
+                                                    T beta) noexcept {
+  const T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta), s2 = knot_length(p1, p2, beta);
+  if (!(s1 > 0)) return p0;  // a skipped segment
+  if (!(s0 > 0) || !(s2 > 0)) return catmull_rom_recursive_coincident(pm, p0, p1, p2, s0, s1, s2, w);
+  const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
+  // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
+  // chords, or for chords of very different lengths (the second factor is at most 1)
+  const T a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
+  return catmull_rom_weighted(p0, p0 - pm, p1 - p0, p2 - p1, a0, a1, b1, b2, w);
+}
+// The rare cases of catmull_rom_recursive_at (chords outside the band, coincident neighbours, beta
+// outside [0, 1]), out of line.
+template <class T, int N>
+THREEPOINT_COLD point<T, N> catmull_rom_recursive_general(const point<T, N>& pm, const point<T, N>& p0,
+                                                          const point<T, N>& p1, const point<T, N>& p2, T w,
+                                                          T beta) noexcept {
+  return catmull_rom_recursive_from_knots(pm, p0, p1, p2, w, beta);
+}
+}  // namespace detail
+
 // Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
 // scaled to the segment; w = v / s_r in [0, 1].
 template <class T, int N>
 inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                             const point<T, N>& p2, T w, T beta) noexcept {
   const point<T, N> d0 = p0 - pm, d = p1 - p0, d2 = p2 - p1;
-  const T s0 = detail::knot_length(pm, p0, beta), s1 = detail::knot_length(p0, p1, beta),
-          s2 = detail::knot_length(p1, p2, beta);
-  if (!(s1 > 0)) return p0;  // a skipped segment
-  if (!(s0 > 0) || !(s2 > 0)) return detail::catmull_rom_recursive_coincident(pm, p0, p1, p2, s0, s1, s2, w);
-  // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
-  // (s2 D1 + s1^2/s2 D2)/(s1+s2)
-  const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
-  // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
-  // chords, or for chords of very different lengths (the second factor is at most 1)
-  const T a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
-  // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
-  // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
-  const T w2 = w * w, omw = T(1) - w;
-  const T h10 = w * omw * omw, h11 = w2 * (w - T(1)), h01 = w2 * (T(3) - T(2) * w);
-  const T cd = h01 + h10 * a1 + h11 * b1, c0 = h10 * a0, c2 = h11 * b2;
-  point<T, N> f{};
-  for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + cd * d.v[i] + c0 * d0.v[i] + c2 * d2.v[i];
-  return f;
+  const T dd0 = dot(d0, d0), dd1 = dot(d, d), dd2 = dot(d2, d2);
+  constexpr T band = detail::square_band<T>();
+  if (!(detail::all_within(band, T(1) / band, dd0, dd1, dd2) && beta >= T(0) && beta <= T(1)))
+    return detail::catmull_rom_recursive_general(pm, p0, p1, p2, w, beta);
+  // Eq. (9)'s weights depend on the knot ratios alone, rho = s_r / s_{r-1} and sigma = s_r / s_{r+1}:
+  // s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same with sigma at the other end.
+  // Wider than float, one division serves for two (dd1/dd0 and dd1/dd2 from 1/(dd0 dd2), 1/(1+rho) and
+  // 1/(1+sigma) from 1/((1+rho)(1+sigma))), since there the divider sets the time; in float, whose
+  // divisions cost half as much, the extra products would cost more than the divisions they save.
+  // With all three squares within the band, every product and quotient here is a normal number.
+  constexpr bool fuse = sizeof(T) > sizeof(float);
+  T q0, q2;
+  if constexpr (fuse) {
+    const T iq = T(1) / (dd0 * dd2);
+    q0 = (dd1 * dd2) * iq;
+    q2 = (dd1 * dd0) * iq;
+  } else {
+    q0 = dd1 / dd0;
+    q2 = dd1 / dd2;
+  }
+  T rho, sig, rho2, sig2;  // rho = (dd1/dd0)^(beta/2), rho2 = rho^2
+  if (beta == T(0.5)) {
+    rho2 = detail::sqrt_nonnegative(q0);
+    sig2 = detail::sqrt_nonnegative(q2);
+    rho = detail::sqrt_nonnegative(rho2);
+    sig = detail::sqrt_nonnegative(sig2);
+  } else if (beta == T(1)) {
+    rho = detail::sqrt_nonnegative(q0);
+    sig = detail::sqrt_nonnegative(q2);
+    rho2 = q0;
+    sig2 = q2;
+  } else {
+    rho = std::pow(q0, beta / T(2));
+    sig = std::pow(q2, beta / T(2));
+    rho2 = rho * rho;
+    sig2 = sig * sig;
+  }
+  const T op = T(1) + rho, os = T(1) + sig;
+  T a1, b1;  // 1/(1+rho), 1/(1+sigma)
+  if constexpr (fuse) {
+    const T ip = T(1) / (op * os);
+    a1 = os * ip;
+    b1 = op * ip;
+  } else {
+    a1 = T(1) / op;
+    b1 = T(1) / os;
+  }
+  return detail::catmull_rom_weighted(p0, d0, d, d2, rho2 * a1, a1, b1, sig2 * b1, w);
 }
 
 }  // namespace threepoint

@@ -28,10 +28,21 @@ function scratch(dim: number): Scratch {
   return s;
 }
 
+// The Hermite weights of eq. (2) / (3) with two products where the factored forms take six
+// (oneshot.hpp): H11 = w^3 - w^2, H10 = w (1 - w)^2 = H11 + (w - w^2), H01 = w^2 (3 - 2w) = w^2 - 2 H11.
+interface HermiteWeights { h10: number; h11: number; h01: number }
+const weights: HermiteWeights = { h10: 0, h11: 0, h01: 0 };
+function hermiteWeights(w: number): HermiteWeights {
+  const w2 = w * w;
+  weights.h11 = w2 * w - w2;
+  weights.h10 = weights.h11 + (w - w2);
+  weights.h01 = w2 - 2 * weights.h11;
+  return weights;
+}
+
 // F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
 export function hermitePoint(p0: PointLike, d: PointLike, a: PointLike, b: PointLike, w: number, out: Point): Point {
-  const w2 = w * w, omw = 1 - w;
-  const h10 = w * omw * omw, h11 = w2 * (w - 1), h01 = w2 * (3 - 2 * w);
+  const { h10, h11, h01 } = hermiteWeights(w);
   for (let i = 0; i < out.length; ++i) out[i] = p0[i]! + h10 * a[i]! + h11 * b[i]! + h01 * d[i]!;
   return out;
 }
@@ -91,8 +102,7 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, in the order of oneshot.hpp
-  const omw = 1 - w;
-  const a = w * omw * omw, b = w * w * (2 - w), ka = k * a;
+  const b = w * w * (2 - w), a = w - b, ka = k * a; // a = w (1 - w)^2 = w - b: two products fewer
   for (let i = 0; i < N; ++i) out[i] = (p0[i]! + b * s.d[i]!) + ka * s.d0[i]!;
   return out;
 }
@@ -109,16 +119,20 @@ export function catmullRomAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: Po
   return hermitePoint(p0, s.d, s.a, s.b, u, out);
 }
 
-// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
-// scaled to the segment; w = v / s_r in [0, 1].
-export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, w: number,
-  beta: number, out: Point = new Float64Array(p0.length)): Point {
-  const N = dimOf(out, p0), s = scratch(N);
-  for (let i = 0; i < N; ++i) {
-    s.d0[i] = p0[i]! - pm[i]!;
-    s.d[i] = p1[i]! - p0[i]!;
-    s.d2[i] = p2[i]! - p1[i]!;
-  }
+// P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2: the Hermite form of eq. (3) with the
+// tangents a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per difference vector.
+function catmullRomWeighted(p0: PointLike, s: Scratch, N: number, a0: number, a1: number, b1: number, b2: number,
+  w: number, out: Point): Point {
+  const { h10, h11, h01 } = hermiteWeights(w);
+  const cd = h01 + h10 * a1 + h11 * b1, c0 = h10 * a0, c2 = h11 * b2;
+  for (let i = 0; i < N; ++i) out[i] = p0[i]! + cd * s.d[i]! + c0 * s.d0[i]! + c2 * s.d2[i]!;
+  return out;
+}
+
+// The rare cases (oneshot.hpp): chords outside the band, coincident neighbours, beta outside [0, 1].
+// The knot intervals s from the scaled norms, and eq. (9) with q = D / s multiplied out:
+// (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2).
+function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: number, beta: number, out: Point): Point {
   const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
   if (!(s1 > 0)) { // a skipped segment
     for (let i = 0; i < N; ++i) out[i] = p0[i]!;
@@ -135,17 +149,49 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     }
     return hermitePoint(p0, s.d, s.a, s.b, w, out);
   }
-  // s_r m_r and s_r m_{r+1} from eq. (9) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1),
-  // (s2 D1 + s1^2/s2 D2)/(s1+s2)
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
   // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
   // chords, or for chords of very different lengths (the second factor is at most 1)
   const a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
-  // the Hermite form of eq. (3) with a = a0 D0 + a1 D, b = b1 D + b2 D2 multiplied out, one weight per
-  // difference vector: P_r + (H01 + H10 a1 + H11 b1) D + H10 a0 D0 + H11 b2 D2
-  const w2 = w * w, omw = 1 - w;
-  const h10 = w * omw * omw, h11 = w2 * (w - 1), h01 = w2 * (3 - 2 * w);
-  const cd = h01 + h10 * a1 + h11 * b1, c0 = h10 * a0, c2 = h11 * b2;
-  for (let i = 0; i < N; ++i) out[i] = p0[i]! + cd * s.d[i]! + c0 * s.d0[i]! + c2 * s.d2[i]!;
-  return out;
+  return catmullRomWeighted(p0, s, N, a0, a1, b1, b2, w, out);
+}
+
+// Recursive (centripetal at beta = 0.5) CR: the Barry-Goldman tangents of eq. (9) at both ends,
+// scaled to the segment; w = v / s_r in [0, 1].
+export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, w: number,
+  beta: number, out: Point = new Float64Array(p0.length)): Point {
+  const N = dimOf(out, p0), s = scratch(N);
+  for (let i = 0; i < N; ++i) {
+    s.d0[i] = p0[i]! - pm[i]!;
+    s.d[i] = p1[i]! - p0[i]!;
+    s.d2[i] = p2[i]! - p1[i]!;
+  }
+  const dd0 = dot(s.d0, s.d0, N), dd1 = dot(s.d, s.d, N), dd2 = dot(s.d2, s.d2, N);
+  const lo = SQUARE_BAND, hi = 1 / SQUARE_BAND;
+  if (!(dd0 >= lo && dd0 <= hi && dd1 >= lo && dd1 <= hi && dd2 >= lo && dd2 <= hi && beta >= 0 && beta <= 1))
+    return catmullRomRecursiveGeneral(p0, s, N, w, beta, out);
+  // Eq. (9)'s weights depend on the knot ratios alone, rho = s_r / s_{r-1} and sigma = s_r / s_{r+1}:
+  // s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same with sigma at the other end.
+  // dd1/dd0 and dd1/dd2 from one division, 1/(1+rho) and 1/(1+sigma) from another; with all three
+  // squares within the band, every product and quotient here is a normal number.
+  const iq = 1 / (dd0 * dd2), q0 = (dd1 * dd2) * iq, q2 = (dd1 * dd0) * iq;
+  let rho: number, sig: number, rho2: number, sig2: number; // rho = (dd1/dd0)^(beta/2), rho2 = rho^2
+  if (beta === 0.5) {
+    rho2 = Math.sqrt(q0);
+    sig2 = Math.sqrt(q2);
+    rho = Math.sqrt(rho2);
+    sig = Math.sqrt(sig2);
+  } else if (beta === 1) {
+    rho = Math.sqrt(q0);
+    sig = Math.sqrt(q2);
+    rho2 = q0;
+    sig2 = q2;
+  } else {
+    rho = Math.pow(q0, beta / 2);
+    sig = Math.pow(q2, beta / 2);
+    rho2 = rho * rho;
+    sig2 = sig * sig;
+  }
+  const op = 1 + rho, os = 1 + sig, ip = 1 / (op * os), a1 = os * ip, b1 = op * ip;
+  return catmullRomWeighted(p0, s, N, rho2 * a1, a1, b1, sig2 * b1, w, out);
 }

@@ -391,12 +391,37 @@ TEST(Api, OneShotAtExtremeScalesFloat) {
     expect_one_shot_is_the_curve(scaled(unit, lambda), 0.5f, lambda, 1e-5f);
 }
 
+// Chords whose squares lie on the edges of the fast paths' band (2 L^2 = band or 1 / band), just
+// inside and just outside it, in every order and for every beta branch: the one-shot points stay
+// finite and are the curve's.
+template <class T>
+void expect_one_shot_at_band_edges(int e_lo, int e_hi) {
+  const T lo = std::ldexp(T(1), e_lo), hi = std::ldexp(T(1), e_hi);  // 2 lo^2 = band, 2 hi^2 = 1 / band
+  for (T shrink : {T(1), T(1) - std::numeric_limits<T>::epsilon(), T(1) + std::numeric_limits<T>::epsilon()})
+    for (int mask = 0; mask < 8; ++mask) {
+      std::vector<pt<T, 2>> p{{{0, 0}}};
+      for (int j = 0; j < 3; ++j) {
+        const T len = ((mask >> j) & 1 ? hi : lo) * (((mask >> j) & 1) ? shrink : T(1) / shrink);
+        const T sx = j == 1 ? T(-1) : T(1);
+        p.push_back(p.back() + pt<T, 2>{{sx * len, len}});
+      }
+      const T scale = mask == 0 ? lo : hi;
+      for (T beta : {T(0), T(0.3), T(0.5), T(1)}) expect_one_shot_is_the_curve(p, beta, scale, T(64) * std::numeric_limits<T>::epsilon());
+    }
+}
+TEST(Api, OneShotAtTheBandEdges) {
+  EXPECT_EQ(detail::square_band<float>(), std::ldexp(1.0f, -63));
+  EXPECT_EQ(detail::square_band<double>(), std::ldexp(1.0, -511));
+  expect_one_shot_at_band_edges<float>(-32, 31);
+  expect_one_shot_at_band_edges<double>(-256, 255);
+}
+
 // all_within on the bits is the comparison it replaces, for every kind of value, one, two or three
 // arguments, and the bounds it is used with.
 template <class T>
 void expect_all_within_is_the_comparison() {
   using L = std::numeric_limits<T>;
-  const T band = detail::pow2<T>((L::min_exponent - 1) / 2);
+  const T band = detail::square_band<T>();
   const T vals[] = {T(0), -T(0), L::denorm_min(), std::nextafter(L::min(), T(0)), L::min(),
                     std::nextafter(L::min(), T(1)), std::nextafter(band, T(0)), band, T(0.5), T(1),
                     T(1) / band, std::nextafter(T(1) / band, L::infinity()), std::nextafter(L::max(), T(0)), L::max(),
