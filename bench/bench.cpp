@@ -74,23 +74,23 @@ const char* tname(float) { return "float"; }
 const char* tname(double) { return "double"; }
 
 // ---- 1. Table 1: one-shot evaluation -----------------------------------------------------------
-// centripetal_cr_eq9: the same curve from its three knot intervals as eq. (9) reads (six roots, four
-// divisions), beside the library's knot ratios (four roots, two divisions), for comparison with the
-// paper's Table 1, whose implementation is not given.
-enum class method { uniform_cr, uniform_tps, centripetal_cr, centripetal_cr_eq9, recursive_tps };
+// centripetal_cr_intervals: the same curve from its three knot intervals s (six roots, four divisions;
+// the library's form before it took the knot ratios: four roots, two divisions, four in float), for
+// comparison with the paper's Table 1, which does not say how its CR was computed.
+enum class method { uniform_cr, uniform_tps, centripetal_cr, centripetal_cr_intervals, recursive_tps };
 const char* method_name(method m) {
   switch (m) {
     case method::uniform_cr: return "uniform CR";
     case method::uniform_tps: return "uniform TPS";
     case method::centripetal_cr: return "centripetal CR";
-    case method::centripetal_cr_eq9: return "centripetal CR (eq. 9)";
+    case method::centripetal_cr_intervals: return "centripetal CR (intervals)";
     case method::recursive_tps: return "recursive TPS";
   }
   return "";
 }
 int paper_percent(method m) {  // Table 1, relative to centripetal CR (-1: not in the paper)
   switch (m) {
-    case method::centripetal_cr_eq9: return -1;
+    case method::centripetal_cr_intervals: return -1;
     case method::uniform_cr: return 65;
     case method::uniform_tps: return 45;
     case method::centripetal_cr: return 100;
@@ -110,7 +110,7 @@ inline point<T, N> one_point(const point<T, N>* q, T u, T ab) {
   if constexpr (M == method::uniform_cr) return catmull_rom_at(q[0], q[1], q[2], q[3], u, ab);
   if constexpr (M == method::uniform_tps) return three_point_at(q[0], q[1], q[2], u, ab);
   if constexpr (M == method::centripetal_cr) return catmull_rom_recursive_at(q[0], q[1], q[2], q[3], u, ab);
-  if constexpr (M == method::centripetal_cr_eq9)
+  if constexpr (M == method::centripetal_cr_intervals)
     return detail::catmull_rom_recursive_from_knots(q[0], q[1], q[2], q[3], u, ab);
   if constexpr (M == method::recursive_tps) return three_point_recursive_at(q[0], q[1], q[2], u, ab);
 }
@@ -152,7 +152,7 @@ double one_shot(method m, const std::vector<point<T, N>>& pts, const std::vector
     case method::uniform_cr: return one_shot<method::uniform_cr>(pts, ws);
     case method::uniform_tps: return one_shot<method::uniform_tps>(pts, ws);
     case method::centripetal_cr: return one_shot<method::centripetal_cr>(pts, ws);
-    case method::centripetal_cr_eq9: return one_shot<method::centripetal_cr_eq9>(pts, ws);
+    case method::centripetal_cr_intervals: return one_shot<method::centripetal_cr_intervals>(pts, ws);
     case method::recursive_tps: break;
   }
   return one_shot<method::recursive_tps>(pts, ws);
@@ -160,7 +160,7 @@ double one_shot(method m, const std::vector<point<T, N>>& pts, const std::vector
 
 // What the divider alone costs: ns per square root and per division of T at full throughput (eight
 // independent chains, scalar instructions). Recursive TPS needs 1 division and 2 roots per point,
-// centripetal CR 2 (4 in float) and 4, eq. (9) as it reads 4 and 6, so these give each method's
+// centripetal CR 2 (4 in float) and 4, from the three intervals 4 and 6, so these give each method's
 // floor on this machine.
 struct divider_cost {
   double sqrt_ns, div_ns;
@@ -207,8 +207,8 @@ void table1(const settings& s) {
   const double count = double(s.points - 3) * double(s.per_segment);
   constexpr int methods = 5;
   const method all[methods] = {method::uniform_cr, method::uniform_tps, method::centripetal_cr,
-                               method::centripetal_cr_eq9, method::recursive_tps};
-  constexpr int ucr = 0, utps = 1, ccr = 2, eq9 = 3, rtps = 4;
+                               method::centripetal_cr_intervals, method::recursive_tps};
+  constexpr int ucr = 0, utps = 1, ccr = 2, ivl = 3, rtps = 4;
   std::vector<T> ws(s.per_segment);  // the segment parameters i / per, the same in every segment
   for (std::size_t i = 0; i < ws.size(); ++i) ws[i] = static_cast<T>(i) / static_cast<T>(s.per_segment);
   double secs[methods];
@@ -218,39 +218,39 @@ void table1(const settings& s) {
               tname(T{}), N, s.points, s.per_segment);
   std::printf("  %-23s %10s %14s %12s %8s\n", "method", "ns/point", "points/s", "vs centr. CR", "paper");
   for (int k = 0; k < methods; ++k) {
-    const double ns = secs[k] / count * 1e9, ratio = secs[k] / secs[ccr], eq9_ratio = secs[k] / secs[eq9];
+    const double ns = secs[k] / count * 1e9, ratio = secs[k] / secs[ccr], intervals_ratio = secs[k] / secs[ivl];
     char paper[16] = "-";
     if (paper_percent(all[k]) >= 0) std::snprintf(paper, sizeof paper, "%d%%", paper_percent(all[k]));
     std::printf("  %-23s %10.3f %14.3e %11.0f%% %8s\n", method_name(all[k]), ns, count / secs[k], 100 * ratio, paper);
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "{\"kind\":\"table1\",\"scalar\":\"%s\",\"dim\":%d,\"method\":\"%s\",\"ns_per_point\":%.6g,"
-                  "\"ratio_to_centripetal_cr\":%.6g,\"ratio_to_centripetal_cr_eq9\":%.6g,\"paper_percent\":%d}",
-                  tname(T{}), N, method_name(all[k]), ns, ratio, eq9_ratio, paper_percent(all[k]));
+                  "\"ratio_to_centripetal_cr\":%.6g,\"ratio_to_centripetal_cr_intervals\":%.6g,\"paper_percent\":%d}",
+                  tname(T{}), N, method_name(all[k]), ns, ratio, intervals_ratio, paper_percent(all[k]));
     record(buf);
   }
   const double r_tps = secs[rtps] / secs[ccr];
   const bool order = secs[utps] < secs[ucr];
   std::printf("  target: recursive TPS <= 0.35 of centripetal CR: %.2f -> %s; uniform TPS below uniform CR: %s\n",
               r_tps, r_tps <= 0.35 ? "MET" : "NOT MET", order ? "MET" : "NOT MET");
-  std::printf("  (recursive TPS against centripetal CR from its three knot intervals as eq. (9) reads: %.2f)\n",
-              secs[rtps] / secs[eq9]);
+  std::printf("  (recursive TPS against centripetal CR from its three knot intervals: %.2f)\n",
+              secs[rtps] / secs[ivl]);
   const divider_cost dc = divider_once<T>();
   // catmull_rom_recursive_at: 4 roots, and 2 divisions wider than float, 4 in float (oneshot.hpp)
   const int cr_divisions = sizeof(T) > sizeof(float) ? 2 : 4;
   const double tps_div = dc.div_ns + 2 * dc.sqrt_ns, cr_div = cr_divisions * dc.div_ns + 4 * dc.sqrt_ns,
-               eq9_div = 4 * dc.div_ns + 6 * dc.sqrt_ns;
+               ivl_div = 4 * dc.div_ns + 6 * dc.sqrt_ns;
   std::printf("  the divider alone (%s: %.3f ns per root, %.3f per division at full throughput): recursive TPS's 1 + 2 "
-              "take %.3f ns, centripetal CR's %d + 4 %.3f ns (a floor of %.2f for the ratio), eq. (9)'s 4 + 6 %.3f ns "
+              "take %.3f ns, centripetal CR's %d + 4 %.3f ns (a floor of %.2f for the ratio), the intervals' 4 + 6 %.3f ns "
               "(%.2f)\n",
-              tname(T{}), dc.sqrt_ns, dc.div_ns, tps_div, cr_divisions, cr_div, tps_div / cr_div, eq9_div,
-              tps_div / eq9_div);
+              tname(T{}), dc.sqrt_ns, dc.div_ns, tps_div, cr_divisions, cr_div, tps_div / cr_div, ivl_div,
+              tps_div / ivl_div);
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "{\"kind\":\"divider\",\"scalar\":\"%s\",\"dim\":%d,\"sqrt_ns\":%.6g,\"div_ns\":%.6g,"
                 "\"recursive_tps_ns\":%.6g,\"centripetal_cr_ns\":%.6g,\"centripetal_cr_divisions\":%d,"
-                "\"centripetal_cr_eq9_ns\":%.6g}",
-                tname(T{}), N, dc.sqrt_ns, dc.div_ns, tps_div, cr_div, cr_divisions, eq9_div);
+                "\"centripetal_cr_intervals_ns\":%.6g}",
+                tname(T{}), N, dc.sqrt_ns, dc.div_ns, tps_div, cr_div, cr_divisions, ivl_div);
   record(buf);
 }
 

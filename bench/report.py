@@ -20,8 +20,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-METHODS = ["uniform CR", "uniform TPS", "centripetal CR", "centripetal CR (eq. 9)", "recursive TPS"]
-EQ9 = "centripetal CR (eq. 9)"  # the same curve from its three knot intervals, as eq. (9) reads
+METHODS = ["uniform CR", "uniform TPS", "centripetal CR", "centripetal CR (intervals)", "recursive TPS"]
+IVL = "centripetal CR (intervals)"  # the same curve from its three knot intervals
 PAPER_SECONDS = {"uniform CR": 1295, "uniform TPS": 908, "centripetal CR": 2009, "recursive TPS": 699}
 PAPER_PERCENT = {"uniform CR": 65, "uniform TPS": 45, "centripetal CR": 100, "recursive TPS": 35}
 CONFIGS = [("double", 2), ("double", 3), ("float", 2), ("float", 3)]
@@ -149,12 +149,13 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
                 f"{s} {d}-D: recursive TPS {g(t1[(s, d, 'recursive TPS')]['ns_per_point'])} ns per point, of which its "
                 f"division and 2 roots take {g(div[(s, d)]['recursive_tps_ns'])} ns at the divider's full throughput; "
                 f"centripetal CR {g(t1[(s, d, 'centripetal CR')]['ns_per_point'])} ns, of which its "
-                f"{div[(s, d)]['centripetal_cr_divisions']} divisions and 4 "
+                f"{div[(s, d)].get('centripetal_cr_divisions', 4)} divisions and "
+                f"{4 if 'centripetal_cr_divisions' in div[(s, d)] else 6} "
                 f"roots take {g(div[(s, d)]['centripetal_cr_ns'])} ns (floor of the ratio "
                 f"{div[(s, d)]['recursive_tps_ns'] / div[(s, d)]['centripetal_cr_ns']:.2f})" for s, d in short)
-        if all((s, d, EQ9) in t1 for s, d in CONFIGS):
-            measured += ("; against centripetal CR computed as eq. (9) reads (4 divisions, 6 roots): " + ", ".join(
-                f"{s} {d}-D {t1[(s, d, 'recursive TPS')]['ratio_to_centripetal_cr_eq9']:.3f}" for s, d in CONFIGS))
+        if all((s, d, IVL) in t1 for s, d in CONFIGS):
+            measured += ("; against centripetal CR from its three knot intervals (4 divisions, 6 roots): " + ", ".join(
+                f"{s} {d}-D {t1[(s, d, 'recursive TPS')]['ratio_to_centripetal_cr_intervals']:.3f}" for s, d in CONFIGS))
         t.add("One-shot: recursive TPS <= 0.35 of centripetal CR (each scalar and dimension)",
               measured, all(v <= 0.35 for _, v in vals))
         vals = [(f"{s} {d}-D", t1[(s, d, "uniform TPS")]["ns_per_point"] / t1[(s, d, "uniform CR")]["ns_per_point"])
@@ -272,6 +273,11 @@ def growth_slope(growth: list[dict]) -> float:
     return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
 
 
+def measured_methods(t1: dict) -> list[str]:
+    """The Table 1 methods measured in every configuration (older results lack the intervals' row)."""
+    return [m for m in METHODS if all((s, d, m) in t1 for s, d in CONFIGS)]
+
+
 # ---- the report ------------------------------------------------------------------------------
 def section_table1(cpp: list[dict], machine: dict) -> str:
     t1 = {(r["scalar"], r["dim"], r["method"]): r for r in kind(cpp, "table1")}
@@ -282,25 +288,27 @@ def section_table1(cpp: list[dict], machine: dict) -> str:
            "alpha = beta = 0.5, every point computed from its 3 or 4 control points alone (the `*_at` "
            "functions of `oneshot.hpp`, each inlined into its loop: no per-segment precomputation; the address of the "
            "control points is hidden from the compiler for every point, so nothing computed from them is kept from one "
-           "point to the next). The harness adds no arithmetic of its own: the parameters w = i / 100 come from a table, "
+           f"point to the next). The harness adds no arithmetic of its own: the parameters w = i / {per} come from a table, "
            "and each coordinate of every result is kept alive by an empty asm statement that takes it in a register. "
            f"Best of {machine.get('repeats', 3)}. "
            "Per point, recursive TPS takes one division and two square roots (s_r / s_(r-1) = (|D_r|^2 / "
            "|D_(r-1)|^2)^(1/4)). Centripetal CR (`catmull_rom_recursive_at`) computes eq. (9)'s weights from the two "
            "knot ratios s_r / s_(r-1) and s_r / s_(r+1): four square roots and two divisions (four in float, where "
-           "divisions are cheap and the products that save them are not). *Centripetal CR (eq. 9)* is the same curve "
-           "from its three knot intervals as eq. (9) reads: six square roots and four divisions. The paper does not "
+           "roots take half as long and the products that would save divisions cost more than they save). *Centripetal "
+           "CR (intervals)* is the same curve from its three knot intervals s, the library's form before: six square "
+           "roots and four divisions. The paper does not "
            "say how its CR was computed. The uniform variants take none. The paper used an Intel Core i7-6700 at "
            "3.4 GHz and gcc 5.4.0.",
            "", "Time relative to centripetal CR, beside the paper's Table 1:", ""]
     hdr = ["method", "paper (s)", "paper"] + [f"{s} {d}-D" for s, d in CONFIGS]
     rows = []
-    for m in METHODS:
+    methods = measured_methods(t1)
+    for m in methods:
         rows.append([m, str(PAPER_SECONDS.get(m, "-")), f"{PAPER_PERCENT[m]}%" if m in PAPER_PERCENT else "-"]
                     + [f"{100 * t1[(s, d, m)]['ratio_to_centripetal_cr']:.0f}%" for s, d in CONFIGS])
     out += [table(hdr, rows), "", "ns per point (points per second):", ""]
     rows = [[m] + [f"{g(t1[(s, d, m)]['ns_per_point'])} ({rate(t1[(s, d, m)]['ns_per_point'])})" for s, d in CONFIGS]
-            for m in METHODS]
+            for m in methods]
     out += [table(["method"] + [f"{s} {d}-D" for s, d in CONFIGS], rows)]
     div = {(r["scalar"], r["dim"]): r for r in kind(cpp, "divider")}
     if div:
@@ -315,15 +323,20 @@ def section_table1(cpp: list[dict], machine: dict) -> str:
                 continue
             r = div[(s_, d)]
             tps, cr = t1[(s_, d, "recursive TPS")]["ns_per_point"], t1[(s_, d, "centripetal CR")]["ns_per_point"]
-            eq9 = t1[(s_, d, EQ9)]["ns_per_point"]
-            rows.append([f"{s_} {d}-D", g(r["sqrt_ns"]), g(r["div_ns"]), g(r["recursive_tps_ns"]), g(tps),
-                         f"{r['centripetal_cr_divisions']} + 4: {g(r['centripetal_cr_ns'])}", g(cr),
-                         f"{r['recursive_tps_ns'] / r['centripetal_cr_ns']:.2f}", f"{tps / cr:.2f}",
-                         g(r["centripetal_cr_eq9_ns"]), g(eq9), f"{r['recursive_tps_ns'] / r['centripetal_cr_eq9_ns']:.2f}",
-                         f"{tps / eq9:.2f}"])
+            row = [f"{s_} {d}-D", g(r["sqrt_ns"]), g(r["div_ns"]), g(r["recursive_tps_ns"]), g(tps),
+                   f"{r.get('centripetal_cr_divisions', 4)} + {4 if 'centripetal_cr_divisions' in r else 6}: "
+                   f"{g(r['centripetal_cr_ns'])}", g(cr), f"{r['recursive_tps_ns'] / r['centripetal_cr_ns']:.2f}",
+                   f"{tps / cr:.2f}"]
+            if "centripetal_cr_intervals_ns" in r and (s_, d, IVL) in t1:
+                ivl = t1[(s_, d, IVL)]["ns_per_point"]
+                row += [g(r["centripetal_cr_intervals_ns"]), g(ivl),
+                        f"{r['recursive_tps_ns'] / r['centripetal_cr_intervals_ns']:.2f}", f"{tps / ivl:.2f}"]
+            else:
+                row += ["-"] * 4
+            rows.append(row)
         out.append(table(["scalar, dim", "ns per root", "ns per division", "recursive TPS: 1 + 2, ns",
                           "recursive TPS, measured", "centripetal CR: divisions + roots, ns", "centripetal CR, measured",
-                          "ratio of the divider times", "ratio measured", "eq. (9): 4 + 6, ns", "eq. (9), measured",
+                          "ratio of the divider times", "ratio measured", "intervals: 4 + 6, ns", "intervals, measured",
                           "ratio of the divider times", "ratio measured"], rows, "lrrrrrrrrrrrr"))
     return "\n".join(out) + "\n"
 
@@ -496,9 +509,9 @@ def headline(cpp: list[dict], py: list[dict], js: list[dict]) -> list[str]:
     if t1:
         r = t1[("double", 3, "recursive TPS")]["ratio_to_centripetal_cr"]
         u = t1[("double", 3, "uniform TPS")]["ns_per_point"] / t1[("double", 3, "uniform CR")]["ns_per_point"]
-        e = t1[("double", 3, "recursive TPS")].get("ratio_to_centripetal_cr_eq9")
+        e = t1[("double", 3, "recursive TPS")].get("ratio_to_centripetal_cr_intervals")
         lines.append(f"One-shot evaluation (Table 1, double 3-D): recursive TPS takes {100 * r:.0f}% of the time of "
-                     f"centripetal CR (paper: 35%)" + (f", {100 * e:.0f}% of centripetal CR computed as eq. (9) reads"
+                     f"centripetal CR (paper: 35%)" + (f", {100 * e:.0f}% of centripetal CR from its three knot intervals"
                                                        if e else "") + f"; uniform TPS {100 * u:.0f}% of uniform CR.")
     batch = {(r["scalar"], r["dim"]): r for r in kind(cpp, "batch")}
     if ("double", 3) in batch:
@@ -617,15 +630,17 @@ def write_png(path: Path, cpp, py, js) -> None:
     # (a) Table 1
     a = ax[0][0]
     t1 = {(r["scalar"], r["dim"], r["method"]): r for r in kind(cpp, "table1")}
-    series = [("paper", [PAPER_PERCENT.get(m, 0) for m in METHODS])]  # eq. (9)'s form: not in the paper
-    series += [(f"{s} {d}-D", [100 * t1[(s, d, m)]["ratio_to_centripetal_cr"] for m in METHODS])
+    series = [("paper", [PAPER_PERCENT.get(m, 0) for m in METHODS])]  # the intervals' row: not in the paper
+    methods = measured_methods(t1)
+    series = [(label, [v for m, v in zip(METHODS, vals) if m in methods]) for label, vals in series]
+    series += [(f"{s} {d}-D", [100 * t1[(s, d, m)]["ratio_to_centripetal_cr"] for m in methods])
                for s, d in CONFIGS if (s, d, "uniform CR") in t1]
     width = 0.8 / len(series)
     for i, (label, vals) in enumerate(series):
-        a.bar([k + (i - (len(series) - 1) / 2) * width for k in range(len(METHODS))], vals, width, label=label,
+        a.bar([k + (i - (len(series) - 1) / 2) * width for k in range(len(methods))], vals, width, label=label,
               color="0.3" if label == "paper" else None)
     a.axhline(35, color="k", lw=0.6, ls=":")
-    a.set_xticks(range(len(METHODS)), [m.replace(" (", "\n(") for m in METHODS], fontsize=8)
+    a.set_xticks(range(len(methods)), [m.replace(" (", "\n(") for m in methods], fontsize=8)
     a.set_ylabel("time, % of centripetal CR")
     a.set_title("Table 1: one-shot evaluation")
     a.legend(fontsize=8)

@@ -91,16 +91,16 @@ template <class T, class... More>
 inline bool normal_positive(T x, More... more) noexcept {
   return all_within(std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), x, more...);
 }
-// The Hermite weights of eq. (2) / (3) with two products where the factored forms take six:
-// H11 = w^3 - w^2, H10 = w (1 - w)^2 = H11 + (w - w^2), H01 = w^2 (3 - 2w) = w^2 - 2 H11.
+// The Hermite weights of eq. (2) / (3), in the factored forms: 1 - w is exact for w >= 1/2, so each
+// keeps its relative accuracy up to w = 1 (an expanded w^3 - 2w^2 + w would not).
 template <class T>
 struct hermite_weights {
   T h10, h11, h01;
   explicit hermite_weights(T w) noexcept {
-    const T w2 = w * w;
-    h11 = w2 * w - w2;
-    h10 = h11 + (w - w2);
-    h01 = w2 - T(2) * h11;
+    const T w2 = w * w, omw = T(1) - w;
+    h10 = w * omw * omw;
+    h11 = w2 * (w - T(1));
+    h01 = w2 * (T(3) - T(2) * w);
   }
 };
 // F = P_r + H10 a + H11 b + H01 D with a = h m_r, b = h m_{r+1} (the Hermite form of eq. 2 / 3).
@@ -179,7 +179,8 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, so that only one product and one sum wait for the divisions.
-  const T b = w * w * (T(2) - w), a = w - b, ka = k * a;  // a = w (1 - w)^2 = w - b: two products fewer
+  const T omw = T(1) - w;
+  const T a = w * omw * omw, b = w * w * (T(2) - w), ka = k * a;
   point<T, N> f{};
   for (int i = 0; i < N; ++i) f.v[i] = (p0.v[i] + b * d.v[i]) + ka * d0.v[i];
   return f;
@@ -217,10 +218,11 @@ inline point<T, N> catmull_rom_weighted(const point<T, N>& p0, const point<T, N>
   for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + cd * d.v[i] + c0 * d0.v[i] + c2 * d2.v[i];
   return f;
 }
-// Recursive CR from its three knot intervals, as eq. (9) reads: s = |D|^beta from the scaled norms
-// (any scale), a coincident neighbour as under `extend`, then the tangents with q = D / s
-// multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2). At beta = 0.5 this
-// takes six roots and four divisions, where catmull_rom_recursive_at's knot ratios take four and two.
+// Recursive CR from its three knot intervals: s = |D|^beta from the scaled norms (any scale), a
+// coincident neighbour as under `extend`, then eq. (9)'s tangents (ERRATA C: the Barry-Goldman
+// tangent) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2).
+// At beta = 0.5 this takes six roots and four divisions, where catmull_rom_recursive_at's knot
+// ratios take four roots and two divisions (four in float).
 template <class T, int N>
 inline point<T, N> catmull_rom_recursive_from_knots(const point<T, N>& pm, const point<T, N>& p0,
                                                     const point<T, N>& p1, const point<T, N>& p2, T w,
@@ -254,12 +256,13 @@ inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T
   constexpr T band = detail::square_band<T>();
   if (!(detail::all_within(band, T(1) / band, dd0, dd1, dd2) && beta >= T(0) && beta <= T(1)))
     return detail::catmull_rom_recursive_general(pm, p0, p1, p2, w, beta);
-  // Eq. (9)'s weights depend on the knot ratios alone, rho = s_r / s_{r-1} and sigma = s_r / s_{r+1}:
-  // s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same with sigma at the other end.
-  // Wider than float, one division serves for two (dd1/dd0 and dd1/dd2 from 1/(dd0 dd2), 1/(1+rho) and
-  // 1/(1+sigma) from 1/((1+rho)(1+sigma))), since there the divider sets the time; in float, whose
-  // divisions cost half as much, the extra products would cost more than the divisions they save.
-  // With all three squares within the band, every product and quotient here is a normal number.
+  // Eq. (9)'s weights (ERRATA C) depend on the knot ratios alone, rho = s_r / s_{r-1} and
+  // sigma = s_r / s_{r+1}: s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same
+  // with sigma at the other end ("similar for v = s_r", sect. 3). Wider than float, one division serves
+  // for two (dd1/dd0 and dd1/dd2 from 1/(dd0 dd2), 1/(1+rho) and 1/(1+sigma) from 1/((1+rho)(1+sigma))),
+  // since there the divider sets the time; in float, whose roots take half as long, the extra products
+  // cost more than the divisions they save (measured in bench/bench.cpp's Table 1). With all three
+  // squares within the band, every product and quotient here is a normal number.
   constexpr bool fuse = sizeof(T) > sizeof(float);
   T q0, q2;
   if constexpr (fuse) {
@@ -281,6 +284,8 @@ inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T
     sig = detail::sqrt_nonnegative(q2);
     rho2 = q0;
     sig2 = q2;
+  } else if (beta == T(0)) {  // the uniform knots: every weight 1/2
+    rho = sig = rho2 = sig2 = T(1);
   } else {
     rho = std::pow(q0, beta / T(2));
     sig = std::pow(q2, beta / T(2));

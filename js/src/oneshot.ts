@@ -28,15 +28,15 @@ function scratch(dim: number): Scratch {
   return s;
 }
 
-// The Hermite weights of eq. (2) / (3) with two products where the factored forms take six
-// (oneshot.hpp): H11 = w^3 - w^2, H10 = w (1 - w)^2 = H11 + (w - w^2), H01 = w^2 (3 - 2w) = w^2 - 2 H11.
+// The Hermite weights of eq. (2) / (3), in the factored forms of oneshot.hpp (each keeps its relative
+// accuracy up to w = 1).
 interface HermiteWeights { h10: number; h11: number; h01: number }
 const weights: HermiteWeights = { h10: 0, h11: 0, h01: 0 };
 function hermiteWeights(w: number): HermiteWeights {
-  const w2 = w * w;
-  weights.h11 = w2 * w - w2;
-  weights.h10 = weights.h11 + (w - w2);
-  weights.h01 = w2 - 2 * weights.h11;
+  const w2 = w * w, omw = 1 - w;
+  weights.h10 = w * omw * omw;
+  weights.h11 = w2 * (w - 1);
+  weights.h01 = w2 * (3 - 2 * w);
   return weights;
 }
 
@@ -102,7 +102,8 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, in the order of oneshot.hpp
-  const b = w * w * (2 - w), a = w - b, ka = k * a; // a = w (1 - w)^2 = w - b: two products fewer
+  const omw = 1 - w;
+  const a = w * omw * omw, b = w * w * (2 - w), ka = k * a;
   for (let i = 0; i < N; ++i) out[i] = (p0[i]! + b * s.d[i]!) + ka * s.d0[i]!;
   return out;
 }
@@ -170,10 +171,11 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   const lo = SQUARE_BAND, hi = 1 / SQUARE_BAND;
   if (!(dd0 >= lo && dd0 <= hi && dd1 >= lo && dd1 <= hi && dd2 >= lo && dd2 <= hi && beta >= 0 && beta <= 1))
     return catmullRomRecursiveGeneral(p0, s, N, w, beta, out);
-  // Eq. (9)'s weights depend on the knot ratios alone, rho = s_r / s_{r-1} and sigma = s_r / s_{r+1}:
-  // s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same with sigma at the other end.
-  // dd1/dd0 and dd1/dd2 from one division, 1/(1+rho) and 1/(1+sigma) from another; with all three
-  // squares within the band, every product and quotient here is a normal number.
+  // Eq. (9)'s weights (ERRATA C) depend on the knot ratios alone, rho = s_r / s_{r-1} and
+  // sigma = s_r / s_{r+1}: s0/(s0+s1) = 1/(1+rho), s1^2/(s0(s0+s1)) = rho^2/(1+rho), and the same
+  // with sigma at the other end. dd1/dd0 and dd1/dd2 from one division, 1/(1+rho) and 1/(1+sigma) from
+  // another (oneshot.hpp's form for double); with all three squares within the band, every product
+  // and quotient here is a normal number.
   const iq = 1 / (dd0 * dd2), q0 = (dd1 * dd2) * iq, q2 = (dd1 * dd0) * iq;
   let rho: number, sig: number, rho2: number, sig2: number; // rho = (dd1/dd0)^(beta/2), rho2 = rho^2
   if (beta === 0.5) {
@@ -186,6 +188,8 @@ export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     sig = Math.sqrt(q2);
     rho2 = q0;
     sig2 = q2;
+  } else if (beta === 0) { // the uniform knots: every weight 1/2
+    rho = sig = rho2 = sig2 = 1;
   } else {
     rho = Math.pow(q0, beta / 2);
     sig = Math.pow(q2, beta / 2);

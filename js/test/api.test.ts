@@ -209,6 +209,43 @@ describe('one-shot functions across scales', () => {
   });
 });
 
+// As tests/cpp/test_api.cpp's OneShotAtTheBandEdges: chords whose squares lie on the edges of the
+// fast paths' band [2^-511, 2^511], just inside and just outside, in all eight combinations, P_r at the
+// origin and each chord on its own two axes, so that every coordinate is one weight times one chord's
+// component. CR against eq. (9) with the knot intervals s = |D|^beta computed here (ERRATA C), TPS
+// against k = (|D_r| / |D_(r-1)|)^beta.
+describe('one-shot functions at the edges of the fast band', () => {
+  const lo = 2 ** -256, hi = 2 ** 255, eps = Number.EPSILON;
+  const near = (got: number, want: number): boolean => Math.abs(got - want) <= 32 * eps * Math.abs(want) + 1e-307;
+  it.each([0, 0.3, 0.5, 1])('beta %s', (beta) => {
+    for (const f of [1, 1 - eps, 1 + eps])
+      for (let mask = 0; mask < 8; ++mask) {
+        const c = [0, 1, 2].map((j) => {
+          const len = (mask >> j) & 1 ? hi * f : lo / f, v = new Array<number>(6).fill(0);
+          v[2 * j] = len;
+          v[2 * j + 1] = j === 1 ? -len : len;
+          return v;
+        });
+        const pm = c[0]!.map((x) => -x), p0 = new Array<number>(6).fill(0), p1 = c[1]!, p2 = c[1]!.map((x, i) => x + c[2]![i]!);
+        const s = c.map((v) => Math.pow(Math.hypot(...v), beta)), [s0, s1, s2] = [s[0]!, s[1]!, s[2]!];
+        const a0 = (s1 / s0) * (s1 / (s0 + s1)), a1 = s0 / (s0 + s1), b1 = s2 / (s1 + s2), b2 = (s1 / s2) * (s1 / (s1 + s2));
+        const k = s1 / s0;
+        for (const w of [0, 2 ** -20, 0.25, 0.5, 0.75, 1 - 2 ** -12, 1]) {
+          const w2 = w * w, omw = 1 - w;
+          const h10 = w * omw * omw, h11 = w2 * (w - 1), h01 = w2 * (3 - 2 * w);
+          const cr = catmullRomRecursiveAt(pm, p0, p1, p2, w, beta), tps = threePointRecursiveAt(pm, p0, p1, w, beta);
+          for (let i = 0; i < 6; ++i) {
+            const j = i >> 1;
+            const crWant = j === 0 ? h10 * a0 * c[0]![i]! : j === 1 ? (h01 + h10 * a1 + h11 * b1) * c[1]![i]! : h11 * b2 * c[2]![i]!;
+            const tpsWant = j === 0 ? k * w * omw * omw * c[0]![i]! : j === 1 ? w2 * (2 - w) * c[1]![i]! : 0;
+            expect(near(cr[i]!, crWant), `CR ${mask} ${f} ${w} ${i}: ${cr[i]} vs ${crWant}`).toBe(true);
+            expect(near(tps[i]!, tpsWant), `TPS ${mask} ${f} ${w} ${i}: ${tps[i]} vs ${tpsWant}`).toBe(true);
+          }
+        }
+      }
+  });
+});
+
 describe('package', () => {
   it('has the statuses of include/threepoint/status.hpp, in its order', () => {
     const hpp = readFileSync(new URL('../../include/threepoint/status.hpp', import.meta.url), 'utf8');

@@ -392,21 +392,41 @@ TEST(Api, OneShotAtExtremeScalesFloat) {
 }
 
 // Chords whose squares lie on the edges of the fast paths' band (2 L^2 = band or 1 / band), just
-// inside and just outside it, in every order and for every beta branch: the one-shot points stay
-// finite and are the curve's.
+// inside and just outside it, in all eight combinations of tiny and huge, for every beta branch and
+// w near 0 and 1. P_r is the origin and each chord has its own two axes, so that no chord is absorbed
+// by another's coordinates and every coordinate of a point is one weight times one chord's component:
+// each is compared on its own, relative to itself. CR against its three-interval form (the cold
+// path), TPS against k = (|D_r| / |D_(r-1)|)^beta computed here in long double.
 template <class T>
 void expect_one_shot_at_band_edges(int e_lo, int e_hi) {
+  using L = std::numeric_limits<T>;
+  using X = long double;
   const T lo = std::ldexp(T(1), e_lo), hi = std::ldexp(T(1), e_hi);  // 2 lo^2 = band, 2 hi^2 = 1 / band
-  for (T shrink : {T(1), T(1) - std::numeric_limits<T>::epsilon(), T(1) + std::numeric_limits<T>::epsilon()})
+  auto near = [](T got, T want) { return std::abs(got - want) <= T(32) * L::epsilon() * std::abs(want) + L::min(); };
+  for (T f : {T(1), T(1) - L::epsilon(), T(1) + L::epsilon()})
     for (int mask = 0; mask < 8; ++mask) {
-      std::vector<pt<T, 2>> p{{{0, 0}}};
+      pt<T, 6> c[3]{};
       for (int j = 0; j < 3; ++j) {
-        const T len = ((mask >> j) & 1 ? hi : lo) * (((mask >> j) & 1) ? shrink : T(1) / shrink);
-        const T sx = j == 1 ? T(-1) : T(1);
-        p.push_back(p.back() + pt<T, 2>{{sx * len, len}});
+        const T len = (mask >> j) & 1 ? hi * f : lo / f;
+        c[j][2 * j] = len;
+        c[j][2 * j + 1] = j == 1 ? -len : len;
       }
-      const T scale = mask == 0 ? lo : hi;
-      for (T beta : {T(0), T(0.3), T(0.5), T(1)}) expect_one_shot_is_the_curve(p, beta, scale, T(64) * std::numeric_limits<T>::epsilon());
+      const pt<T, 6> pm = T(-1) * c[0], p0{}, p1 = c[1], p2 = c[1] + c[2];
+      const X dd0 = X(2) * X(c[0][0]) * X(c[0][0]), dd1 = X(2) * X(c[1][2]) * X(c[1][2]);
+      for (T beta : {T(0), T(0.3), T(0.5), T(1)})
+        for (T w : {T(0), std::ldexp(T(1), -20), T(0.25), T(0.5), T(0.75), T(1) - std::ldexp(T(1), -12), T(1)}) {
+          const auto a = catmull_rom_recursive_at(pm, p0, p1, p2, w, beta);
+          const auto b = detail::catmull_rom_recursive_from_knots(pm, p0, p1, p2, w, beta);
+          const auto t = three_point_recursive_at(pm, p0, p1, w, beta);
+          const X k = std::pow(dd1 / dd0, X(beta) / 2), omw = X(1) - X(w);
+          const X ta = X(w) * omw * omw * k, tb = X(w) * X(w) * (X(2) - X(w));
+          ASSERT_TRUE(all_finite(a) && all_finite(t)) << mask << " " << f << " " << beta << " " << w;
+          for (int i = 0; i < 6; ++i) {
+            EXPECT_TRUE(near(a[i], b[i])) << "CR " << mask << " " << f << " " << beta << " " << w << " " << i;
+            const X want = i < 2 ? ta * X(c[0][i]) : i < 4 ? tb * X(c[1][i]) : X(0);
+            EXPECT_TRUE(near(t[i], T(want))) << "TPS " << mask << " " << f << " " << beta << " " << w << " " << i;
+          }
+        }
     }
 }
 TEST(Api, OneShotAtTheBandEdges) {
@@ -414,6 +434,10 @@ TEST(Api, OneShotAtTheBandEdges) {
   EXPECT_EQ(detail::square_band<double>(), std::ldexp(1.0, -511));
   expect_one_shot_at_band_edges<float>(-32, 31);
   expect_one_shot_at_band_edges<double>(-256, 255);
+  if (std::numeric_limits<long double>::min_exponent == -16381) {  // x87 extended
+    EXPECT_EQ(detail::square_band<long double>(), std::ldexp(1.0L, -8191));
+    expect_one_shot_at_band_edges<long double>(-4096, 4095);
+  }
 }
 
 // all_within on the bits is the comparison it replaces, for every kind of value, one, two or three
