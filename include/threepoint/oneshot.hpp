@@ -261,7 +261,7 @@ inline point<T, N> catmull_rom_recursive_at(const point<T, N>& pm, const point<T
   // with sigma at the other end ("similar for v = s_r", sect. 3). Wider than float, one division serves
   // for two (dd1/dd0 and dd1/dd2 from 1/(dd0 dd2), 1/(1+rho) and 1/(1+sigma) from 1/((1+rho)(1+sigma))),
   // since there the divider sets the time; in float, whose roots take half as long, the extra products
-  // cost more than the divisions they save (measured in bench/bench.cpp's Table 1). With all three
+  // cost more than the divisions they save (measured on the benchmark machine, docs/benchmarks.md). With all three
   // squares within the band, every product and quotient here is a normal number.
   constexpr bool fuse = sizeof(T) > sizeof(float);
   T q0, q2;
