@@ -1,9 +1,12 @@
 // The fixed-size point type used inside the library, and the concept for a user's own vector type.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -83,6 +86,43 @@ constexpr T max_abs(const point<T, N>& a) noexcept {
     if (x > m) m = x;
   }
   return m;
+}
+
+// The largest |x| over the coordinates of the points, or a NaN if one is NaN: one test for a
+// range check on many values. On the bits of an IEEE float, |x| orders as an unsigned integer,
+// with every NaN above infinity, so it is one integer maximum, with no branch per coordinate.
+template <class T, int N, class... More>
+inline T largest_magnitude(const point<T, N>& a, const More&... more) noexcept {
+  if constexpr (std::numeric_limits<T>::is_iec559 && (sizeof(T) == 4 || sizeof(T) == 8)) {
+    using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+    constexpr U magnitude = ~U(0) >> 1;
+    U top = 0;
+    auto take = [&](const point<T, N>& p) {
+      for (int i = 0; i < N; ++i) {
+        U b;
+        std::memcpy(&b, &p.v[i], sizeof b);
+        top = std::max(top, U(b & magnitude));
+      }
+    };
+    take(a);
+    (take(more), ...);
+    T x;
+    std::memcpy(&x, &top, sizeof x);
+    return x;
+  } else {
+    T top = 0;
+    bool nan = false;
+    auto take = [&](const point<T, N>& p) {
+      for (int i = 0; i < N; ++i) {
+        const T x = p.v[i] < 0 ? -p.v[i] : p.v[i];
+        nan = nan || x != x;
+        if (x > top) top = x;
+      }
+    };
+    take(a);
+    (take(more), ...);
+    return nan ? std::numeric_limits<T>::quiet_NaN() : top;
+  }
 }
 
 // Euclidean length. The plain sqrt(sum x^2) when the sum is a normal, finite number (the

@@ -33,26 +33,38 @@ struct hermite_segment {
   static hermite_segment make(T t0, T h, const point<T, N>& p0, const point<T, N>& p1,
                               const point<T, N>& m0, const point<T, N>& m1) noexcept {
     hermite_segment s;
-    s.t0 = t0;
-    s.h = h;
-    s.d = p1 - p0;
-    const T inv = T(1) / h;
-    if (!(h > 0) || !(inv <= std::numeric_limits<T>::max())) {  // skipped (also a subnormal h): the constant p0
-      s.h = 0;
-      s.c[0] = p0;
-      return s;
-    }
-    s.inv_h = inv;
-    const point<T, N>& d = s.d;
-    const point<T, N> a = h * m0;
-    const point<T, N> b = h * m1;
-    s.c[0] = p0;
-    s.c[1] = a;
-    for (int i = 0; i < N; ++i) {
-      s.c[2].v[i] = T(3) * d.v[i] - T(2) * a.v[i] - b.v[i];
-      s.c[3].v[i] = T(-2) * d.v[i] + a.v[i] + b.v[i];
-    }
+    s.set(t0, h, p0, p1, m0, m1);
     return s;
+  }
+  // The same, written in place (the stream builds its segments where they are kept, with no copy).
+  // The arguments must not alias this segment. Returns the largest magnitude of the coefficients
+  // (a NaN if one is), taken before they are stored, for a range check that need not read them back.
+  T set(T t0_, T h_, const point<T, N>& p0, const point<T, N>& p1, const point<T, N>& m0,
+        const point<T, N>& m1) noexcept {
+    t0 = t0_;
+    h = h_;
+    const point<T, N> chord = p1 - p0;
+    d = chord;
+    c[0] = p0;
+    const T inv = T(1) / h_;
+    if (!(h_ > 0) || !(inv <= std::numeric_limits<T>::max())) {  // skipped (also a subnormal h): the constant p0
+      h = 0;
+      inv_h = 0;
+      c[1] = c[2] = c[3] = point<T, N>::zero();
+      return largest_magnitude(p0);
+    }
+    inv_h = inv;
+    point<T, N> c1, c2, c3;
+    for (int i = 0; i < N; ++i) {
+      const T a = h_ * m0.v[i], b = h_ * m1.v[i];
+      c1.v[i] = a;
+      c2.v[i] = T(3) * chord.v[i] - T(2) * a - b;
+      c3.v[i] = T(-2) * chord.v[i] + a + b;
+    }
+    c[1] = c1;
+    c[2] = c2;
+    c[3] = c3;
+    return largest_magnitude(p0, c1, c2, c3);
   }
 
   bool skipped() const noexcept { return !(h > 0); }

@@ -3,10 +3,14 @@
 // allocates, nothing throws, and every call takes bounded time. Policy: docs/streaming.md.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "knot_rules.hpp"
@@ -54,11 +58,13 @@ class stream {
       throw invalid_input(status::not_finite, "threepoint stream: end tangent is not finite");
     if (o.start.kind == end_kind::tangent && !tail_ok(o.start.tangent, horizon()))
       bad("start tangent too large for the horizon (its extrapolation overflows)");
-    // storage rounded up to a power of two, so that a ring index is a mask, not a division
+    // storage rounded up to a power of two, so that a ring index is a mask, not a division, with
+    // at least one slot beyond the history: the next segment is built there, in place
     std::size_t storage = 1;
-    while (storage < o.history) storage *= 2;
+    while (storage <= o.history) storage *= 2;
     ring_.resize(storage);
     mask_ = storage - 1;
+    if (o.horizon > 0) inv_horizon_ = T(1) / o.horizon;
   }
 
   const options& settings() const noexcept { return opt_; }
@@ -178,12 +184,17 @@ class stream {
   // ---- the ring of final segments -----------------------------------------------------------
   const segment_type& ring_at(std::size_t i) const noexcept { return ring_[(head_ + i) & mask_]; }
   segment_type& ring_at(std::size_t i) noexcept { return ring_[(head_ + i) & mask_]; }
+  // The slot after the newest segment, never a kept one (storage > history): a push builds its
+  // segment there, so that appending it copies nothing.
+  segment_type& scratch() noexcept { return ring_at(count_); }
   void append(const segment_type& s) noexcept {
+    segment_type& slot = scratch();  // the same slot after the oldest is dropped
+    if (&s != &slot) slot = s;
     if (count_ == opt_.history) {  // drop the oldest
       head_ = (head_ + 1) & mask_;
       --count_;
     }
-    ring_at(count_++) = s;
+    ++count_;
   }
   // Whether k more segments fit when `count` are kept: every segment they would push out of the
   // ring must be behind the clock, so that nothing the output has not reached is lost.
@@ -195,22 +206,29 @@ class stream {
     const std::size_t drop = count + k - cap;
     return ring_at((drop < count ? drop : count) - 1).t1() <= clock_;
   }
-  // A segment the stream may keep: coefficients, velocity and acceleration all finite.
+  // A segment the stream may keep: coefficients, velocity and acceleration all finite, from the
+  // largest coefficient that set() returns. Rounding is monotone, so that coefficient scaled by
+  // 6 / h^2 (the acceleration's largest factor) is finite exactly when every scaled one is.
+  static bool well_formed(T largest, T inv_h) noexcept {
+    const T c = T(6) * largest;
+    return std::isfinite(c) && std::isfinite((c * inv_h) * inv_h);
+  }
   static bool well_formed(const segment_type& s) noexcept {
-    for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < N; ++i) {
-        const T c = T(6) * s.c[k].v[i];
-        if (!std::isfinite(c) || !std::isfinite((c * s.inv_h) * s.inv_h)) return false;
-      }
-    return true;
+    return well_formed(largest_magnitude(s.c[0], s.c[1], s.c[2], s.c[3]), s.inv_h);
   }
-  // The tail from an anchor with tangent m over horizon H stays finite (position, acceleration).
-  static bool tail_ok(const point_type& m, T H) noexcept {
-    for (int i = 0; i < N; ++i)
-      if (!std::isfinite(m.v[i] * H) || !std::isfinite(m.v[i] / H)) return false;
-    return true;
+  // The tail from an anchor with tangent m over horizon H stays finite: its position moves by up
+  // to m H / 2, its acceleration is (-1/H) m, computed as tail_after computes it.
+  static bool tail_ok(const point_type& m, T H, T inv_H) noexcept {
+    const T big = largest_magnitude(m);
+    return std::isfinite(big * H) && std::isfinite(inv_H * big);
   }
-  T horizon_after(T h) const noexcept { return opt_.horizon > 0 ? opt_.horizon : h; }
+  static bool tail_ok(const point_type& m, T H) noexcept { return tail_ok(m, H, T(1) / H); }
+  // The same after a new final segment seg of length h, whose 1/h serves where the horizon is
+  // h: no division waits at the end of a push.
+  bool tail_ok_after(const point_type& m, T h, const segment_type& seg) const noexcept {
+    if (opt_.horizon > 0) return tail_ok(m, opt_.horizon, inv_horizon_);
+    return tail_ok(m, h, seg.inv_h > 0 ? seg.inv_h : T(1) / h);
+  }
 
   // Newest retained segment containing t (right-continuous, skipped segments passed over).
   std::size_t find(T t) const noexcept {
@@ -306,7 +324,18 @@ class stream {
       ++pushed_;
       return status::ok;
     }
-    return opt_.rule == tangent_rule::three_point ? push_three_point(p, time) : push_catmull_rom(p, time);
+    // A late point first records the tail pieces, which take the scratch slot; its segment is
+    // built aside.
+    if (has_clock_ && clock_ > ka_) return push_late(p, time);
+    return push_rule(false, p, time, scratch());
+  }
+  status push_late(const point_type& p, T time) noexcept {
+    segment_type seg;
+    return push_rule(true, p, time, seg);
+  }
+  status push_rule(bool late, const point_type& p, T time, segment_type& seg) noexcept {
+    return opt_.rule == tangent_rule::three_point ? push_three_point(late, p, time, seg)
+                                                  : push_catmull_rom(late, p, time, seg);
   }
 
   // Where the curve goes on from: the anchor, or for a late point the tail at the clock, so that
@@ -328,8 +357,8 @@ class stream {
   // checked to stay finite, also in the tail that would follow it.
   status candidate(bool late, T h, const point_type& to, const point_type& m1, segment_type& seg) const noexcept {
     const kinematics<T, N> from = resume_state(late);
-    seg = segment_type::make(late ? clock_ : ka_, h, from.position, to, from.velocity, m1);
-    return well_formed(seg) && tail_ok(m1, horizon_after(h)) ? status::ok : status::bad_parameter;
+    const T largest = seg.set(late ? clock_ : ka_, h, from.position, to, from.velocity, m1);
+    return well_formed(largest, seg.inv_h) && tail_ok_after(m1, h, seg) ? status::ok : status::bad_parameter;
   }
   // The point is accepted: the tail already output is recorded, p is counted.
   void accept(bool late, T time) noexcept {
@@ -339,19 +368,17 @@ class stream {
   }
 
   // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
-  status push_three_point(const point_type& p, T time) noexcept {
-    const bool late = has_clock_ && clock_ > ka_;
+  status push_three_point(bool late, const point_type& p, T time, segment_type& seg) noexcept {
     chord_quotient<T, N> q;
     status s = chord_to(late, p, time, q);
     if (s != status::ok) return s;
-    segment_type seg;
     point_type m1{};
     if (q.present) {
       m1 = three_point_tangent(q, scale());
       if (!late && !ma_known_) {  // the first segment: its start tangent from the start condition
         const point_type m0 = knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start);
-        seg = segment_type::make(ka_, q.h, pa_, p, m0, m1);
-        s = well_formed(seg) && tail_ok(m1, horizon_after(q.h)) ? status::ok : status::bad_parameter;
+        const T largest = seg.set(ka_, q.h, pa_, p, m0, m1);
+        s = well_formed(largest, seg.inv_h) && tail_ok_after(m1, q.h, seg) ? status::ok : status::bad_parameter;
       } else {
         s = candidate(late, q.h, p, m1, seg);
       }
@@ -376,8 +403,7 @@ class stream {
   }
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
-  status push_catmull_rom(const point_type& p, T time) noexcept {
-    const bool late = has_clock_ && clock_ > ka_;
+  status push_catmull_rom(bool late, const point_type& p, T time, segment_type& seg) noexcept {
     const std::size_t pieces = late ? tail_pieces(clock_) : 0;
     if (!has_pending_) {  // the first point after the anchor
       chord_quotient<T, N> q;
@@ -410,7 +436,6 @@ class stream {
       last_data_time_ = time;
       return status::ok;
     }
-    segment_type seg;
     point_type mp{};
     if (qp.present) {
       mp = catmull_rom_tangent(qp, q, scale());
@@ -492,7 +517,7 @@ class stream {
     const point_type m1 = three_point_tangent(q, scale());
     if (tps && q.present) {
       seg = segment_type::make(at, h, k.position, p, m, m1);
-      if (!well_formed(seg) || !tail_ok(m1, horizon_after(h))) return status::bad_parameter;
+      if (!well_formed(seg) || !tail_ok_after(m1, h, seg)) return status::bad_parameter;
     } else if (!tail_ok(m, horizon())) {
       return status::bad_parameter;
     }
@@ -523,6 +548,7 @@ class stream {
   }
 
   options opt_;
+  T inv_horizon_ = 0;  // 1 / options.horizon, where it is set
   std::vector<segment_type> ring_;
   std::size_t head_ = 0, count_ = 0, mask_ = 0;
   // the anchor: the end of the final curve (knot, point, tangent)

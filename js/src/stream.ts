@@ -93,8 +93,9 @@ function wellFormed(s: HermiteSegment): boolean {
 // The tail from an anchor with tangent m over horizon H stays finite (position, acceleration)
 // (C++: the static member tail_ok).
 function tailOk(m: PointLike, H: number, N: number): boolean {
+  const invH = 1 / H; // the acceleration is (-1/H) m, as tailAfter computes it
   for (let i = 0; i < N; ++i)
-    if (!Number.isFinite(m[i]! * H) || !Number.isFinite(m[i]! / H)) return false;
+    if (!Number.isFinite(m[i]! * H) || !Number.isFinite(m[i]! * invH)) return false;
   return true;
 }
 

@@ -469,6 +469,51 @@ TEST(Api, AllWithinIsTheComparison) {
   expect_all_within_is_the_comparison<long double>();
 }
 
+// largest_magnitude on the bits is the plain maximum of |x|, NaN when any coordinate is NaN, over
+// every kind of value in every position; set() returns it for the coefficients it stores and
+// builds what make() builds.
+template <class T>
+void expect_largest_magnitude_is_the_maximum() {
+  using L = std::numeric_limits<T>;
+  const T vals[] = {T(0), -T(0), L::denorm_min(), -L::denorm_min(), L::min(), T(0.5), T(-1), T(3),
+                    -L::max(), L::max(), L::infinity(), -L::infinity(), L::quiet_NaN(), -L::quiet_NaN()};
+  auto plain = [](std::initializer_list<T> xs) {
+    T m = 0;
+    for (T x : xs) {
+      if (std::isnan(x)) return L::quiet_NaN();
+      m = std::max(m, std::fabs(x));
+    }
+    return m;
+  };
+  auto same = [](T a, T b) { return (std::isnan(a) && std::isnan(b)) || (a == b && !std::signbit(a) && !std::signbit(b)); };
+  for (T x : vals)
+    for (T y : vals)
+      for (T z : {T(0), T(-2), L::infinity(), L::quiet_NaN()}) {
+        const pt<T, 2> a{{x, z}}, b{{T(1), y}};
+        const pt<T, 3> c{{z, x, y}};
+        EXPECT_TRUE(same(largest_magnitude(a, b), plain({x, z, T(1), y}))) << x << " " << y << " " << z;
+        EXPECT_TRUE(same(largest_magnitude(c), plain({z, x, y}))) << x << " " << y << " " << z;
+      }
+  std::mt19937_64 rng(tpt::g_seed + 31);
+  for (int i = 0; i < 200; ++i) {
+    const T h = i % 10 == 0 ? T(0) : T(std::ldexp(1.0, int(rng() % 40) - 20));
+    const auto p0 = tpt::random_point<T, 3>(rng), p1 = tpt::random_point<T, 3>(rng);
+    const auto m0 = tpt::random_point<T, 3>(rng), m1 = tpt::random_point<T, 3>(rng);
+    const auto made = hermite_segment<T, 3>::make(T(i), h, p0, p1, m0, m1);
+    hermite_segment<T, 3> s = hermite_segment<T, 3>::make(T(7), T(1), m1, m0, p1, p0);  // something else first
+    const T largest = s.set(T(i), h, p0, p1, m0, m1);
+    bool equal = s.t0 == made.t0 && s.h == made.h && s.inv_h == made.inv_h && s.d == made.d;
+    for (int k = 0; k < 4; ++k) equal = equal && s.c[k] == made.c[k];
+    EXPECT_TRUE(equal) << "set builds what make builds, h " << h;
+    EXPECT_EQ(largest, largest_magnitude(made.c[0], made.c[1], made.c[2], made.c[3]));
+  }
+}
+TEST(Api, LargestMagnitudeIsTheMaximum) {
+  expect_largest_magnitude_is_the_maximum<float>();
+  expect_largest_magnitude_is_the_maximum<double>();
+  expect_largest_magnitude_is_the_maximum<long double>();
+}
+
 // Chords of very different lengths: both squares normal, their quotient not (regression: recursive
 // TPS gave inf and NaN, centripetal CR overflowed at beta = 1).
 TEST(Api, OneShotAcrossScales) {

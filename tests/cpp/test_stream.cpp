@@ -406,6 +406,55 @@ TEST(Stream, HistoryFullRefusesUnplayedSegments) {
   EXPECT_EQ(s.push(P3{{12, 0, 0}}), status::history_full);
 }
 
+// A push builds its segment in the ring's spare slot. With the ring full (history of every size,
+// a power of two or not), a refused push, on time or late, leaves every kept segment and the tail
+// as they were, and an accepted one drops only the oldest.
+TEST(Stream, FullRingRefusalKeepsEverySegment) {
+  for (const method& m : methods)
+    for (std::size_t history : {4u, 5u, 7u, 8u, 16u}) {
+      SCOPED_TRACE(std::string(m.name) + " history " + std::to_string(history));
+      auto o = options_of(m);
+      o.history = history;
+      stream<double, 3> s(o);
+      std::mt19937_64 rng(tpt::g_seed + 41 + history);
+      double t = 0;
+      kinematics<double, 3> k;
+      for (std::size_t i = 0; i < 3 * history; ++i) {
+        ASSERT_EQ(push(s, tpt::random_point<double, 3>(rng), t += 1), status::ok);
+        ASSERT_EQ(s.sample(s.ready_until(), k), status::ok);  // the clock keeps up: old segments may go
+      }
+      ASSERT_EQ(s.segments(), history);
+      for (bool late : {false, true}) {
+        if (late) ASSERT_EQ(s.sample(s.ready_until() + 0.25 * s.segment(history - 1).h, k), status::ok);
+        stream<double, 3> probe = s;  // s goes on below
+        snapshot before = snap(probe);
+        status st = push(probe, P3{{7e307, -7e307, 0}}, t + 1);
+        if (st == status::ok && m.rule == tangent_rule::catmull_rom && m.knots == knot_rule::power) {
+          // centripetal CR takes the far point as pending (its interval is only ~1e154); the
+          // segment to it is refused when the next point decides its tangent
+          before = snap(probe);
+          st = push(probe, P3{{0, 0, 0}}, t + 2);
+        }
+        EXPECT_EQ(st, status::bad_parameter) << (late ? "late" : "on time");
+        EXPECT_TRUE(snap(probe) == before) << (late ? "late" : "on time");
+      }
+      std::vector<hermite_segment<double, 3>> old;
+      for (std::size_t i = 0; i < s.segments(); ++i) old.push_back(s.segment(i));
+      ASSERT_EQ(push(s, tpt::random_point<double, 3>(rng), t += 1), status::ok);  // late: with tail pieces
+      ASSERT_EQ(s.segments(), history);
+      std::size_t fresh = 0;  // the segments this push added, all after the old ones
+      for (std::size_t i = 0; i < history; ++i) fresh += s.segment(i).t0 >= old.back().t1() ? 1 : 0;
+      ASSERT_GE(fresh, 1u);
+      for (std::size_t i = 0; i + fresh < history; ++i) {
+        const auto &a = s.segment(i), &b = old[i + fresh];
+        EXPECT_TRUE(a.t0 == b.t0 && a.h == b.h && a.c[0] == b.c[0] && a.c[1] == b.c[1] && a.c[2] == b.c[2] &&
+                    a.c[3] == b.c[3] && a.d == b.d)
+            << "segment " << i << " of " << history << ", " << fresh << " new";
+      }
+      expect_c1(s, "after the refusals");
+    }
+}
+
 TEST(Stream, ResetIsAFreshStream) {
   for (const method& m : methods) {
     SCOPED_TRACE(m.name);
