@@ -52,6 +52,7 @@ class stream {
     if (!std::isfinite(o.retarget_beta0) || o.retarget_beta0 < 0) bad("retarget_beta0 must be finite and >= 0");
     if (!std::isfinite(o.catch_up) || !(o.catch_up > 0) || o.catch_up > 1) bad("catch_up must be in (0, 1]");
     if (o.history < 4) bad("history must be at least 4 segments");
+    if (o.history > std::numeric_limits<std::size_t>::max() / 4) bad("history is too large for a ring of segments");
     if (o.start.kind == end_kind::tangent && !all_finite(o.start.tangent))
       throw invalid_input(status::not_finite, "threepoint stream: start tangent is not finite");
     if (o.end.kind == end_kind::tangent && !all_finite(o.end.tangent))

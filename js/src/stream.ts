@@ -61,6 +61,7 @@ function settingsOf(o: StreamOptions): StreamSettings {
   if (!Number.isFinite(retargetBeta0) || retargetBeta0 < 0) bad('retargetBeta0 must be finite and >= 0');
   if (!Number.isFinite(catchUp) || !(catchUp > 0) || catchUp > 1) bad('catchUp must be in (0, 1]');
   if (!(Number.isInteger(history) && history >= 4)) bad('history must be an integer of at least 4 segments');
+  if (history > 2 ** 30) bad('history is too large for a ring of segments (at most 2^30)');
   const start = endOf(o.start, 'start', dim), end = endOf(o.end, 'end', dim);
   return { dim, rule, knots, alpha, beta, timeScale, start, end, horizon, retargetBeta0, catchUp, history };
 }

@@ -241,6 +241,11 @@ TEST(Stream, RejectsBadInputAndKeepsItsState) {
   bad.beta = -1;
   bad.knots = knot_rule::power;
   EXPECT_THROW((stream<double, 3>{bad}), invalid_input);
+  for (std::size_t history : {std::size_t(3), std::numeric_limits<std::size_t>::max() / 2, std::numeric_limits<std::size_t>::max()}) {
+    opts big;
+    big.history = history;
+    EXPECT_THROW((stream<double, 3>{big}), invalid_input) << history;
+  }
 }
 
 struct snapshot {
