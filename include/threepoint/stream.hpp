@@ -49,10 +49,11 @@ class stream {
     if (!std::isfinite(o.beta) || o.beta < 0) bad("beta must be finite and >= 0");
     if (!std::isfinite(o.time_scale) || !(o.time_scale > 0)) bad("time_scale must be finite and > 0");
     if (!std::isfinite(o.horizon)) bad("horizon must be finite");
+    if (o.horizon > 0 && !std::isfinite(T(1) / o.horizon)) bad("horizon is too small: its reciprocal overflows");
     if (!std::isfinite(o.retarget_beta0) || o.retarget_beta0 < 0) bad("retarget_beta0 must be finite and >= 0");
     if (!std::isfinite(o.catch_up) || !(o.catch_up > 0) || o.catch_up > 1) bad("catch_up must be in (0, 1]");
     if (o.history < 4) bad("history must be at least 4 segments");
-    if (o.history > std::numeric_limits<std::size_t>::max() / 4) bad("history is too large for a ring of segments");
+    if (o.history > std::vector<segment_type>().max_size() / 2) bad("history is too large for a ring of segments");
     if (o.start.kind == end_kind::tangent && !all_finite(o.start.tangent))
       throw invalid_input(status::not_finite, "threepoint stream: start tangent is not finite");
     if (o.end.kind == end_kind::tangent && !all_finite(o.end.tangent))
@@ -207,12 +208,13 @@ class stream {
     const std::size_t drop = count + k - cap;
     return ring_at((drop < count ? drop : count) - 1).t1() <= clock_;
   }
-  // A segment the stream may keep: coefficients, velocity and acceleration all finite, from the
-  // largest coefficient that set() returns. Rounding is monotone, so that coefficient scaled by
-  // 6 / h^2 (the acceleration's largest factor) is finite exactly when every scaled one is.
+  // A segment the stream may keep: position, velocity and acceleration finite at every w in
+  // [0, 1], from the largest coefficient M that set() returns. Their Horner sums are at most 4 M,
+  // 6 M / h and 8 M / h^2 (segment.hpp), and rounding adds less than a factor 2: so 16 M, 16 M / h
+  // and 16 M / h^2 finite suffice (1/h twice, as the acceleration divides).
   static bool well_formed(T largest, T inv_h) noexcept {
-    const T c = T(6) * largest;
-    return std::isfinite(c) && std::isfinite((c * inv_h) * inv_h);
+    const T c = T(16) * largest, v = c * inv_h;
+    return std::isfinite(c) && std::isfinite(v) && std::isfinite(v * inv_h);
   }
   static bool well_formed(const segment_type& s) noexcept {
     return well_formed(largest_magnitude(s.c[0], s.c[1], s.c[2], s.c[3]), s.inv_h);
@@ -224,11 +226,12 @@ class stream {
     return std::isfinite(big * H) && std::isfinite(inv_H * big);
   }
   static bool tail_ok(const point_type& m, T H) noexcept { return tail_ok(m, H, T(1) / H); }
-  // The same after a new final segment seg of length h, whose 1/h serves where the horizon is
-  // h: no division waits at the end of a push.
+  // The same after a new final segment seg of length h > 0 (accepted by make_quotient, so 1/h is
+  // finite and is seg.inv_h), where the horizon is h unless one is set: no division waits at the
+  // end of a push.
   bool tail_ok_after(const point_type& m, T h, const segment_type& seg) const noexcept {
     if (opt_.horizon > 0) return tail_ok(m, opt_.horizon, inv_horizon_);
-    return tail_ok(m, h, seg.inv_h > 0 ? seg.inv_h : T(1) / h);
+    return tail_ok(m, h, seg.inv_h);
   }
 
   // Newest retained segment containing t (right-continuous, skipped segments passed over).
@@ -413,7 +416,9 @@ class stream {
       const point_type m0 = q.present && !late && !ma_known_
                                 ? knot_tangent(opt_.rule, chord_quotient<T, N>{}, q, scale(), opt_.start, opt_.start)
                                 : resume_state(late).velocity;
-      if (!tail_ok(m0, horizon())) return status::bad_parameter;
+      // the horizon of the tail once p is pending (before the first final segment, its chord's)
+      const T H = opt_.horizon > 0 || last_h_ > 0 || !q.present ? horizon() : q.h;
+      if (!tail_ok(m0, H)) return status::bad_parameter;
       if (!room_for(pieces, count_)) return status::history_full;
       accept(late, time);
       if (!q.present) return status::ok;

@@ -58,6 +58,7 @@ function settingsOf(o: StreamOptions): StreamSettings {
   if (!Number.isFinite(beta) || beta < 0) bad('beta must be finite and >= 0');
   if (!Number.isFinite(timeScale) || !(timeScale > 0)) bad('timeScale must be finite and > 0');
   if (!Number.isFinite(horizon)) bad('horizon must be finite');
+  if (horizon > 0 && !Number.isFinite(1 / horizon)) bad('horizon is too small: its reciprocal overflows');
   if (!Number.isFinite(retargetBeta0) || retargetBeta0 < 0) bad('retargetBeta0 must be finite and >= 0');
   if (!Number.isFinite(catchUp) || !(catchUp > 0) || catchUp > 1) bad('catchUp must be in (0, 1]');
   if (!(Number.isInteger(history) && history >= 4)) bad('history must be an integer of at least 4 segments');
@@ -80,16 +81,19 @@ function endOf(e: EndConditionLike | undefined, name: string, dim: number): EndC
   return { kind, tangent };
 }
 
-// A segment the stream may keep: coefficients, velocity and acceleration all finite (C++: the
-// static member well_formed).
+// A segment the stream may keep: position, velocity and acceleration finite at every w in [0, 1]:
+// 16 M, 16 M / h and 16 M / h^2 finite for the largest coefficient M (C++: the static member
+// well_formed, which says why 16).
 function wellFormed(s: HermiteSegment): boolean {
   const N = s.dim, c = s.c, ih = s.invH;
-  for (let k = 0; k < 4; ++k)
-    for (let i = 0; i < N; ++i) {
-      const x = 6 * c[k * N + i]!;
-      if (!Number.isFinite(x) || !Number.isFinite((x * ih) * ih)) return false;
-    }
-  return true;
+  let big = 0;
+  for (let k = 0; k < 4 * N; ++k) {
+    const x = Math.abs(c[k]!);
+    if (!(x <= big)) big = x; // a NaN stays: nothing compares above it
+    if (Number.isNaN(big)) return false;
+  }
+  const x = 16 * big, v = x * ih;
+  return Number.isFinite(x) && Number.isFinite(v) && Number.isFinite(v * ih);
 }
 // The tail from an anchor with tangent m over horizon H stays finite (position, acceleration)
 // (C++: the static member tail_ok).
@@ -556,7 +560,9 @@ export class Stream {
       const m0 = q.present && !late && !this.maKnown_
         ? knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_)
         : this.resumeState(late, this.kf_).velocity;
-      if (!tailOk(m0, this.horizon(), this.N)) return Status.badParameter;
+      // the horizon of the tail once p is pending (before the first final segment, its chord's)
+      const H = this.opt_.horizon > 0 || this.lastH_ > 0 || !q.present ? this.horizon() : q.h;
+      if (!tailOk(m0, H, this.N)) return Status.badParameter;
       if (!this.roomFor(pieces, this.count_)) return Status.historyFull;
       this.accept(late, time);
       if (!q.present) return Status.ok;

@@ -317,6 +317,40 @@ describe('stream: bad input', () => {
 });
 
 describe('stream: limits', () => {
+  // Whatever a stream accepts, it samples finite (C++: Stream.AcceptedMeansFinite, the same cases):
+  // an acceleration 8 M / h^2 that overflowed where 6 M / h^2 did not, a tail checked as m / H but
+  // computed as (-1/H) m, a subnormal horizon, CR's first pending point checked against the horizon
+  // from before it was pending.
+  it('samples finite after everything it accepts', () => {
+    const big = Number.MAX_VALUE;
+    const cases: { name: string; o: StreamOptions; points: number[] }[] = [
+      { name: 'tps alpha 2.5 from rest', o: { dim: 1, alpha: 2.5, start: { kind: 'zero' } }, points: [0, 0.3 * big] },
+      { name: 'start tangent at the horizon limit', o: { dim: 1, horizon: 0.24698145349975675, start: { kind: 'tangent', tangent: [4.4399686339482897e307] } }, points: [0, 1] },
+      { name: 'cr first pending point', o: { dim: 1, rule: 'catmullRom', knots: 'power', start: { kind: 'tangent', tangent: [1e300] } }, points: [0, 1e-200, 2e-200] },
+    ];
+    for (const f of [0.05, 0.06, 0.0625, 0.07, 0.1, 0.125, 0.2, 0.3, 0.5])
+      for (const alpha of [0.5, 1, 2, 2.5]) cases.push({ name: `sweep ${f} ${alpha}`, o: { dim: 1, alpha }, points: [0, f * big, 0] });
+    const k = makeKinematics(1);
+    let checked = 0;
+    for (const c of cases) {
+      let s: Stream;
+      try { s = new Stream(c.o); } catch (e) { expect(e).toBeInstanceOf(InvalidInput); continue; }
+      for (const x of c.points) {
+        if (s.push([x]) !== Status.ok) continue;
+        const a = s.domainBegin(), b = s.newestKnot() + 3 * Math.max(1, s.lag());
+        for (let i = 0; i <= 64; ++i) {
+          const t = a + (b - a) * i / 64;
+          expect(s.peek(t, k)).toBe(Status.ok);
+          const ok = Number.isFinite(k.position[0]!) && Number.isFinite(k.velocity[0]!) && Number.isFinite(k.acceleration[0]!);
+          if (!ok) expect.fail(`${c.name}: after ${x} at t = ${t}: ${k.position[0]} ${k.velocity[0]} ${k.acceleration[0]}`);
+          ++checked;
+        }
+      }
+    }
+    expect(checked).toBeGreaterThan(1000);
+    expect(() => new Stream({ dim: 1, horizon: 1e-310 })).toThrow(/horizon is too small/);
+  });
+
   // A point whose segment would overflow is refused (no inf or NaN gets out), the state unchanged.
   it('refuses a point whose segment or tail would overflow', () => {
     const s = new Stream({ dim: 3 });

@@ -494,18 +494,34 @@ void expect_largest_magnitude_is_the_maximum() {
         EXPECT_TRUE(same(largest_magnitude(a, b), plain({x, z, T(1), y}))) << x << " " << y << " " << z;
         EXPECT_TRUE(same(largest_magnitude(c), plain({z, x, y}))) << x << " " << y << " " << z;
       }
+  // set() on a used segment leaves nothing of it (it equals make(), which value-initialises
+  // first), for ordinary, zero, negative, NaN, subnormal and tiny h and for coefficients that
+  // overflow; and it returns the plain maximum of |coefficient| (NaN when one is NaN)
   std::mt19937_64 rng(tpt::g_seed + 31);
-  for (int i = 0; i < 200; ++i) {
-    const T h = i % 10 == 0 ? T(0) : T(std::ldexp(1.0, int(rng() % 40) - 20));
+  const T hs[] = {T(1), T(0.25), T(0), T(-1), L::quiet_NaN(), L::denorm_min(), L::min(), T(1e-30), T(3)};
+  for (int i = 0; i < 300; ++i) {
+    const T h = i % 3 == 0 ? hs[(i / 3) % 9] : T(std::ldexp(1.0, int(rng() % 40) - 20));
     const auto p0 = tpt::random_point<T, 3>(rng), p1 = tpt::random_point<T, 3>(rng);
-    const auto m0 = tpt::random_point<T, 3>(rng), m1 = tpt::random_point<T, 3>(rng);
+    auto m0 = tpt::random_point<T, 3>(rng), m1 = tpt::random_point<T, 3>(rng);
+    if (i % 7 == 0) m1[1] = L::max();  // h m1 overflows for h > 1; 3D - 2a - b may then be -inf or NaN
+    if (i % 11 == 0) m0[2] = -L::max();
     const auto made = hermite_segment<T, 3>::make(T(i), h, p0, p1, m0, m1);
     hermite_segment<T, 3> s = hermite_segment<T, 3>::make(T(7), T(1), m1, m0, p1, p0);  // something else first
     const T largest = s.set(T(i), h, p0, p1, m0, m1);
-    bool equal = s.t0 == made.t0 && s.h == made.h && s.inv_h == made.inv_h && s.d == made.d;
-    for (int k = 0; k < 4; ++k) equal = equal && s.c[k] == made.c[k];
-    EXPECT_TRUE(equal) << "set builds what make builds, h " << h;
-    EXPECT_EQ(largest, largest_magnitude(made.c[0], made.c[1], made.c[2], made.c[3]));
+    auto same_value = [](T a, T b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    bool equal = same_value(s.t0, made.t0) && same_value(s.h, made.h) && same_value(s.inv_h, made.inv_h);
+    std::vector<T> cs;
+    for (int k = 0; k < 5; ++k)
+      for (int j = 0; j < 3; ++j) {
+        const T a = k < 4 ? s.c[k][j] : s.d[j], b = k < 4 ? made.c[k][j] : made.d[j];
+        equal = equal && same_value(a, b);
+        if (k < 4) cs.push_back(a);
+      }
+    EXPECT_TRUE(equal) << "set on a used segment is make, h " << h;
+    T plain_max = 0;
+    for (T x : cs) plain_max = std::isnan(x) || std::isnan(plain_max) ? L::quiet_NaN() : std::max(plain_max, std::fabs(x));
+    EXPECT_TRUE(same_value(largest, plain_max)) << largest << " " << plain_max << " h " << h;
+    EXPECT_EQ(s.skipped(), !(h > 0) || !(T(1) / h <= L::max())) << h;
   }
 }
 TEST(Api, LargestMagnitudeIsTheMaximum) {

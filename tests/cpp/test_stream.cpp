@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "common.hpp"
@@ -241,7 +242,10 @@ TEST(Stream, RejectsBadInputAndKeepsItsState) {
   bad.beta = -1;
   bad.knots = knot_rule::power;
   EXPECT_THROW((stream<double, 3>{bad}), invalid_input);
-  for (std::size_t history : {std::size_t(3), std::numeric_limits<std::size_t>::max() / 2, std::numeric_limits<std::size_t>::max()}) {
+  // too few; and more than a ring twice as large can hold (the storage rounds up to a power of two)
+  const std::size_t most = std::vector<hermite_segment<double, 3>>().max_size() / 2;
+  for (std::size_t history : {std::size_t(3), most + 1, std::numeric_limits<std::size_t>::max() / 2 + 1,
+                              std::numeric_limits<std::size_t>::max()}) {
     opts big;
     big.history = history;
     EXPECT_THROW((stream<double, 3>{big}), invalid_input) << history;
@@ -259,9 +263,12 @@ struct snapshot {
 };
 snapshot snap(const stream<double, 3>& s) {
   snapshot n{s.pushed(), s.segments(), s.ready_until(), s.newest_knot(), s.clock(), {}};
-  for (std::size_t i = 0; i < s.segments(); ++i)
-    for (const auto& c : s.segment(i).c)
+  for (std::size_t i = 0; i < s.segments(); ++i) {
+    const auto& g = s.segment(i);
+    for (double x : {g.t0, g.h, g.inv_h}) n.coeffs.push_back(x);
+    for (const auto& c : {g.c[0], g.c[1], g.c[2], g.c[3], g.d})
       for (int j = 0; j < 3; ++j) n.coeffs.push_back(c[j]);
+  }
   // the tail past the ready end shows the anchor's tangent and the horizon
   for (double dt : {0.0, 0.1, 1.0, 10.0}) {
     kinematics<double, 3> k{};
@@ -430,7 +437,9 @@ TEST(Stream, FullRingRefusalKeepsEverySegment) {
       }
       ASSERT_EQ(s.segments(), history);
       for (bool late : {false, true}) {
-        if (late) ASSERT_EQ(s.sample(s.ready_until() + 0.25 * s.segment(history - 1).h, k), status::ok);
+        if (late) {
+          ASSERT_EQ(s.sample(s.ready_until() + 0.25 * s.segment(history - 1).h, k), status::ok);
+        }
         stream<double, 3> probe = s;  // s goes on below
         snapshot before = snap(probe);
         status st = push(probe, P3{{7e307, -7e307, 0}}, t + 1);
@@ -442,6 +451,14 @@ TEST(Stream, FullRingRefusalKeepsEverySegment) {
         }
         EXPECT_EQ(st, status::bad_parameter) << (late ? "late" : "on time");
         EXPECT_TRUE(snap(probe) == before) << (late ? "late" : "on time");
+      }
+      {  // the ring full of segments the clock has not reached: history_full, nothing changed
+        stream<double, 3> probe = s;
+        double tp = t;
+        for (std::size_t i = 0; i < history; ++i) ASSERT_EQ(push(probe, tpt::random_point<double, 3>(rng), tp += 1), status::ok);
+        const snapshot before = snap(probe);
+        EXPECT_EQ(push(probe, tpt::random_point<double, 3>(rng), tp + 1), status::history_full);
+        EXPECT_TRUE(snap(probe) == before) << "history_full";
       }
       std::vector<hermite_segment<double, 3>> old;
       for (std::size_t i = 0; i < s.segments(); ++i) old.push_back(s.segment(i));
@@ -458,6 +475,77 @@ TEST(Stream, FullRingRefusalKeepsEverySegment) {
       }
       expect_c1(s, "after the refusals");
     }
+}
+
+// Whatever a stream accepts, it samples finite: position, velocity and acceleration, on the
+// segments and in the tail, at the edges of the range (regressions: an accepted segment whose
+// acceleration, 8 M / h^2, overflowed where 6 M / h^2 did not; a tail checked with m / H but
+// computed as (-1/H) m; a subnormal horizon, whose -1/H is -inf; CR's first pending point checked
+// against the horizon from before it was pending).
+struct probe_case {
+  const char* name;
+  stream_options<double, 1> o;
+  std::vector<double> points;
+};
+TEST(Stream, AcceptedMeansFinite) {
+  using P1 = point<double, 1>;
+  const double big = std::numeric_limits<double>::max();
+  std::vector<probe_case> cases;
+  {
+    probe_case c{"tps alpha 2.5 from rest", {}, {0.0, 0.3 * big}};
+    c.o.alpha = 2.5;
+    c.o.start = end_condition<double, 1>::at_rest();
+    cases.push_back(c);
+  }
+  {
+    probe_case c{"start tangent at the horizon's limit", {}, {0.0, 1.0}};
+    c.o.horizon = 0.24698145349975675;
+    c.o.start = end_condition<double, 1>::given(P1{{4.4399686339482897e307}});
+    cases.push_back(c);
+  }
+  {
+    probe_case c{"cr first pending point", {}, {0.0, 1e-200, 2e-200}};
+    c.o.rule = tangent_rule::catmull_rom;
+    c.o.knots = knot_rule::power;
+    c.o.start = end_condition<double, 1>::given(P1{{1e300}});
+    cases.push_back(c);
+  }
+  // and a sweep of large chords and tangents against the checks' edges
+  for (double f : {0.05, 0.06, 0.0625, 0.07, 0.1, 0.125, 0.2, 0.3, 0.5})
+    for (double alpha : {0.5, 1.0, 2.0, 2.5}) {
+      probe_case c{"sweep", {}, {0.0, f * big, 0.0}};
+      c.o.alpha = alpha;
+      cases.push_back(c);
+    }
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::unique_ptr<stream<double, 1>> s;
+    try {
+      s = std::make_unique<stream<double, 1>>(c.o);
+    } catch (const invalid_input&) {
+      continue;  // refused up front: nothing to sample
+    }
+    for (double x : c.points) {
+      if (s->push(P1{{x}}) != status::ok) continue;
+      const double a = s->domain_begin(), b = s->newest_knot() + 3 * std::max(1.0, s->lag());
+      for (int i = 0; i <= 64; ++i) {
+        kinematics<double, 1> k;
+        const double t = a + (b - a) * i / 64;
+        ASSERT_EQ(s->peek(t, k), status::ok);
+        EXPECT_TRUE(std::isfinite(k.position[0]) && std::isfinite(k.velocity[0]) && std::isfinite(k.acceleration[0]))
+            << "after " << x << " at t = " << t << ": " << k.position[0] << " " << k.velocity[0] << " "
+            << k.acceleration[0];
+      }
+      for (std::size_t i = 0; i < s->segments(); ++i) {
+        const auto& g = s->segment(i);
+        for (double w : {0.0, 1.0})
+          EXPECT_TRUE(std::isfinite(g.acceleration_at(w)[0]) && std::isfinite(g.velocity_at(w)[0])) << i << " " << w;
+      }
+    }
+  }
+  stream_options<double, 1> tiny;
+  tiny.horizon = 1e-310;  // its reciprocal overflows: -1/H would be -inf in the tail
+  EXPECT_THROW((stream<double, 1>{tiny}), invalid_input);
 }
 
 TEST(Stream, ResetIsAFreshStream) {
