@@ -442,7 +442,9 @@ def section_peers(py: list[dict], js: list[dict]) -> str:
            "an array (the peers' parameter arrays are built inside *sample*; curve-interpolator's per-segment "
            "coefficient cache is warm). The ratio is the peer's time over ours in the same language; the targets "
            "are judged on sampling, the regime of the issue (\"segments prepared once, then sampled\"). "
-           "Best of several runs (splines: one run, it takes seconds).", "", "### Python", ""]
+           "Best of several runs (splines: one run, it takes seconds); in Node each implementation is warmed "
+           "up until its time stops improving, and each timed phase starts with a full garbage collection, "
+           "so that none pays for the garbage of another.", "", "### Python", ""]
     p = kind(py, "peer")
     if p:
         out += [peers_table(p, "Python"), ""]
@@ -612,7 +614,7 @@ def write_md(path: Path, cpp, py, js, targets: Targets, args, png: Path) -> None
         "languages and writes this page and its chart. `make bench-quick` (`bench/run.sh --quick`) runs a small "
         "workload in under a minute and writes to build/bench-quick/ instead. Single parts: "
         "`build/bench/threepoint_bench [--quick] [--json FILE]`, `.venv/bin/python bench/peers.py [--quick]`, "
-        "`node bench/js/peers.mjs [--quick]` (after peers.py has written the points).",
+        "`node --expose-gc bench/js/peers.mjs [--quick]` (after peers.py has written the points).",
         "",
     ]
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -53,7 +53,7 @@ scripts/setup.sh js
 (cd js && npm run build --silent)
 
 step 6 "JavaScript peers: threepoint, three.js, curve-interpolator"
-node bench/js/peers.mjs $quick --points build/bench/peers-points.f64 --json "$results/js.json"
+node --expose-gc bench/js/peers.mjs $quick --points build/bench/peers-points.f64 --json "$results/js.json"
 
 step 7 "report"
 $PY bench/report.py --results "$results" --md "$md" --png "$png" --load "$load_at_start" \

@@ -2,7 +2,7 @@
 // CatmullRomCurve3 and the curve-interpolator package, on the control points that bench/peers.py
 // wrote (raw float64, 3 per point), sampled at the same parameters into a Float64Array.
 //
-//   node bench/js/peers.mjs --points FILE [--per 100] [--quick] [--json FILE]
+//   node --expose-gc bench/js/peers.mjs --points FILE [--per 100] [--quick] [--json FILE]
 //
 // * ours: CatmullRomSpline(points, { alpha: 0.5 } | { beta: 0.5 }).sample(100, out), and
 //   ThreePointSpline({ beta: 0.5 }) for reference;
@@ -18,7 +18,8 @@
 //   --quick: 3 and 10). A fixed small count is not enough: V8 compiles in the background, and
 //   pinned to one core its compiler and garbage collector share that core, so after 3 calls an
 //   implementation could still run code of an earlier tier (js/src/curve.ts, SAMPLE_RUN). The
-//   JSON has the number of warm-up calls.
+//   JSON has the number of warm-up calls. Each timed phase starts with a full garbage collection.
+//   Run it as `node --expose-gc bench/js/peers.mjs ...` (bench/run.sh does).
 // * the limit of the JS side: a plain loop writing the same samples * 3 doubles into the same out
 //   (out[o] = o), best of as many repeats as ours; the same with one point (three stores) per
 //   iteration; and out.fill(), what one core's stores reach without V8's checks.
@@ -49,7 +50,15 @@ function args() {
 }
 
 const now = () => Number(process.hrtime.bigint()) / 1e9;
+// A full collection before each timed phase (node --expose-gc, as bench/run.sh starts it), so that
+// no phase pays for the garbage of an earlier one: without it, V8 was still collecting the curves
+// built during warm-up while the next phase ran, and even a plain store loop, which allocates
+// nothing, took 2.6 to 5.2 ms from run to run instead of 2.7.
+const collectGarbage = typeof globalThis.gc === 'function' ? globalThis.gc : () => {};
+if (typeof globalThis.gc !== 'function')
+  console.log('  note: node runs without --expose-gc; the timed phases may pay for earlier garbage');
 function bestOf(repeats, f) {
+  collectGarbage();
   let best = Infinity, out;
   for (let i = 0; i < repeats; ++i) {
     const t0 = now();
