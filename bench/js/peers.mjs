@@ -157,8 +157,11 @@ function main() {
   const n = data.length / DIM, per = a.per, samples = (n - 1) * per + 1;
   let scale = 0;
   for (const x of data) scale = Math.max(scale, Math.abs(x));
-  // the same number of timed calls for every implementation: a best of more calls would favour one
-  const reps = a.quick ? 3 : 10, repsSlow = reps;
+  // the same number of timed calls for every implementation: a best of more calls would favour one.
+  // 20, not 10: a collection can discard V8's optimised code of a sampler whose objects it frees
+  // (--trace-deopt: "weak objects"), and re-optimising took 5 to 95 ms, longer than 10 of our calls
+  // (25 ms), which then all ran slow; in 3 of 8 runs one of our rows was 1.2 to 2.2 times its time.
+  const reps = a.quick ? 3 : 20, repsSlow = reps;
   const versions = {
     node: process.versions.node, v8: process.versions.v8, threepoint: version,
     three: pkgVersion('three') + ` (r${REVISION})`,
