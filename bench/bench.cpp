@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -446,12 +447,18 @@ void stream_run(const stream_options<T, N>& o, const std::vector<point<T, N>>& p
   sample_t.resize(ns);
 }
 
-// A stream row: the better of two runs for each call (by p99, as every other figure here is a best
-// of several), the worst case over both runs.
+// A stream row: its points and options, and for each call the best run so far (by p99, as every
+// other figure here is a best of several), with the worst case over all runs.
+struct stream_row {
+  std::string label, scalar;
+  int dim = 0;
+  latency p{1e300, 1e300, 0}, q{1e300, 1e300, 0};
+  std::function<void(stream_row&)> run_once;
+};
 template <class T, int N>
-void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char* label, bool report = true) {
+stream_row make_stream_row(const settings& s, tangent_rule rule, knot_rule knots, const char* label) {
   const std::size_t n = s.quick ? 20000 : 200000;
-  const auto pts = random_points<T, N>(n, 4);
+  auto pts = std::make_shared<const std::vector<point<T, N>>>(random_points<T, N>(n, 4));
   stream_options<T, N> o;
   o.rule = rule;
   o.knots = knots;
@@ -461,25 +468,17 @@ void streaming(const settings& s, tangent_rule rule, knot_rule knots, const char
     const std::uint64_t a = ticks(), b = ticks();
     overhead = std::min(overhead, b - a);
   }
-  std::vector<std::uint64_t> push_t, sample_t;
-  latency p{1e300, 1e300, 0}, q{1e300, 1e300, 0};
-  for (int run = 0; run < 2; ++run) {
-    stream_run(o, pts, push_t, sample_t);
+  stream_row row{label, tname(T{}), N, {1e300, 1e300, 0}, {1e300, 1e300, 0}, {}};
+  row.run_once = [o, pts, nspt, overhead](stream_row& r) {
+    std::vector<std::uint64_t> push_t, sample_t;
+    stream_run(o, *pts, push_t, sample_t);
     const latency pr = summarize(push_t, nspt, double(overhead)), qr = summarize(sample_t, nspt, double(overhead));
-    if (pr.p99 < p.p99) p = {pr.mean, pr.p99, p.worst};
-    if (qr.p99 < q.p99) q = {qr.mean, qr.p99, q.worst};
-    p.worst = std::max(p.worst, pr.worst);
-    q.worst = std::max(q.worst, qr.worst);
-  }
-  if (!report) return;
-  std::printf("  %-26s %-6s %d-D   push %7.1f %7.1f %8.1f    sample %7.1f %7.1f %8.1f\n", label, tname(T{}), N, p.mean,
-              p.p99, p.worst, q.mean, q.p99, q.worst);
-  char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "{\"kind\":\"stream\",\"method\":\"%s\",\"scalar\":\"%s\",\"dim\":%d,\"push_mean\":%.4g,\"push_p99\":%.4g,"
-                "\"push_worst\":%.4g,\"sample_mean\":%.4g,\"sample_p99\":%.4g,\"sample_worst\":%.4g}",
-                label, tname(T{}), N, p.mean, p.p99, p.worst, q.mean, q.p99, q.worst);
-  record(buf);
+    if (pr.p99 < r.p.p99) r.p = {pr.mean, pr.p99, r.p.worst};
+    if (qr.p99 < r.q.p99) r.q = {qr.mean, qr.p99, r.q.worst};
+    r.p.worst = std::max(r.p.worst, pr.worst);
+    r.q.worst = std::max(r.q.worst, qr.worst);
+  };
+  return row;
 }
 
 void streaming_all(const settings& s) {
@@ -487,14 +486,35 @@ void streaming_all(const settings& s) {
   std::printf("  %-26s %-6s %-5s %26s %30s\n", "method", "scalar", "dim", "push: mean p99 worst", "sample: mean p99 worst");
   // A first row, not reported: the first row a process measured had twice the p99 push time of
   // the same row measured later, whatever its configuration (mean unchanged), in 3 runs of 4.
-  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::power, "process warm-up", false);
-  streaming<double, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
-  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
-  streaming<float, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
-  streaming<float, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5");
-  streaming<double, 3>(s, tangent_rule::three_point, knot_rule::times, "TPS timestamps");
-  streaming<double, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR");
-  streaming<float, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR");
+  {
+    stream_row warm = make_stream_row<double, 3>(s, tangent_rule::three_point, knot_rule::power, "process warm-up");
+    warm.run_once(warm);
+  }
+  std::vector<stream_row> rows;
+  rows.push_back(make_stream_row<double, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5"));
+  rows.push_back(make_stream_row<double, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5"));
+  rows.push_back(make_stream_row<float, 2>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5"));
+  rows.push_back(make_stream_row<float, 3>(s, tangent_rule::three_point, knot_rule::power, "recursive TPS beta 0.5"));
+  rows.push_back(make_stream_row<double, 3>(s, tangent_rule::three_point, knot_rule::times, "TPS timestamps"));
+  rows.push_back(make_stream_row<double, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR"));
+  rows.push_back(make_stream_row<float, 3>(s, tangent_rule::catmull_rom, knot_rule::power, "centripetal CR"));
+  // Rounds: one run of every row per round, so that each row's runs are spread over the whole
+  // section and a moment when the host is busy (a whole distribution shifts for some 100 ms, longer
+  // than one run) falls on one run of a row, not on all of them.
+  const int rounds = s.quick ? 2 : 5;
+  for (int round = 0; round < rounds; ++round)
+    for (stream_row& r : rows) r.run_once(r);
+  for (const stream_row& r : rows) {
+    std::printf("  %-26s %-6s %d-D   push %7.1f %7.1f %8.1f    sample %7.1f %7.1f %8.1f\n", r.label.c_str(),
+                r.scalar.c_str(), r.dim, r.p.mean, r.p.p99, r.p.worst, r.q.mean, r.q.p99, r.q.worst);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "{\"kind\":\"stream\",\"method\":\"%s\",\"scalar\":\"%s\",\"dim\":%d,\"push_mean\":%.4g,"
+                  "\"push_p99\":%.4g,\"push_worst\":%.4g,\"sample_mean\":%.4g,\"sample_p99\":%.4g,\"sample_worst\":%.4g,"
+                  "\"runs\":%d}",
+                  r.label.c_str(), r.scalar.c_str(), r.dim, r.p.mean, r.p.p99, r.p.worst, r.q.mean, r.q.p99, r.q.worst, rounds);
+    record(buf);
+  }
   std::printf("  targets: sample p99 < 20 ns, push < 100 ns (see the JSON for each row)\n");
 }
 

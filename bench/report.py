@@ -389,10 +389,14 @@ def section_stream(cpp: list[dict], machine: dict) -> str:
     stream = kind(cpp, "stream")
     if not stream:
         return "Not run.\n"
+    runs = stream[0].get("runs", 2)
+    spread = (f"Each row is run {runs} times, in rounds of one run of every row, so that its runs are spread "
+              "over the whole section and a moment when the host is busy (a whole distribution shifts for some "
+              "100 ms, longer than one run) falls on one of them, not all" if runs > 2 else "Each row is run twice")
     out = [f"`stream<T, N>`: {machine.get('stream_pushes', 200000):,} pushes of random points; after each push "
            "4 samples along the newest final segment. Each call timed alone with `rdtscp` (timer overhead "
-           "subtracted), ns per call. Each row is run twice; for each call the run with the lower p99 is "
-           "shown (every other figure here is a best of several too) and the worst case is that of both runs. "
+           f"subtracted), ns per call. {spread}; for each call the run with the lower p99 is "
+           "shown with its mean (every other figure here is a best of several too), and the worst case is that of all runs. "
            "One row is run first and not reported: the first row a process "
            "measured had twice the p99 push time of the same row measured later, whatever its "
            "configuration, while its mean was unchanged. The worst case includes whatever the operating system did during the run "
