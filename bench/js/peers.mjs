@@ -18,7 +18,8 @@
 //   --quick: 3 and 10). A fixed small count is not enough: V8 compiles in the background, and
 //   pinned to one core its compiler and garbage collector share that core, so after 3 calls an
 //   implementation could still run code of an earlier tier (js/src/curve.ts, SAMPLE_RUN). The
-//   JSON has the number of warm-up calls. Each timed phase starts with a full garbage collection.
+//   JSON has the number of warm-up calls. Each timed phase starts with a full garbage collection
+//   and 50 ms of untimed calls (bestOf).
 //   Run it as `node --expose-gc bench/js/peers.mjs ...` (bench/run.sh does).
 // * the limit of the JS side: a plain loop writing the same samples * 3 doubles into the same out
 //   (out[o] = o), best of as many repeats as ours; the same with one point (three stores) per
@@ -59,6 +60,10 @@ if (typeof globalThis.gc !== 'function')
   console.log('  note: node runs without --expose-gc; the timed phases may pay for earlier garbage');
 function bestOf(repeats, f) {
   collectGarbage();
+  // then untimed calls for at least 50 ms: V8 sweeps the collected heap on another thread after
+  // gc() returns, and while it did, a memory-bound call right after took up to 1.6 times as long
+  // (the same curve, timed again 40 ms later, at its usual time)
+  for (const t0 = now(); now() - t0 < 0.05;) f();
   let best = Infinity, out;
   for (let i = 0; i < repeats; ++i) {
     const t0 = now();
