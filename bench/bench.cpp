@@ -339,7 +339,7 @@ void batch(const settings& s, std::vector<T>& buffer) {
               N, count, bytes / 1e6, build_s * 1e3);
   std::printf("  stored      %8.3f ns/point  %7.2f GB/s\n", stored / count * 1e9, bytes / stored / 1e9);
   std::printf("  accumulated %8.3f ns/point\n", summed / count * 1e9);
-  std::printf("  streaming store of the same bytes: %7.2f GB/s -> sampler at %.0f%% of it (target 80%%: %s)\n",
+  std::printf("  streaming store of the same bytes: %7.2f GB/s -> sampler at %.1f%% of it (target 80%%: %s)\n",
               bytes / nt / 1e9, 100 * frac, frac >= 0.8 ? "MET" : "NOT MET");
   std::printf("  sample_parallel, %u threads: %8.3f ns/point  %7.2f GB/s; streaming stores on %u threads: %7.2f GB/s"
               " -> %.0f%% of it\n", threads, par / count * 1e9, bytes / par / 1e9, threads, bytes / nt_par / 1e9,

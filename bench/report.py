@@ -136,7 +136,7 @@ def judge(cpp: list[dict], py: list[dict], js: list[dict]) -> Targets:
     for cfg in [("double", 3), ("float", 3)]:
         r = batch.get(cfg)
         t.add(f"C++ batch sampling, output stored, {cfg[0]} 3-D: >= 80% of the streaming-store bandwidth",
-              f"{100 * r['fraction']:.0f}% ({g(r['stored_gbps'])} of {g(r['stream_store_gbps'])} GB/s)" if r else "not run",
+              f"{100 * r['fraction']:.1f}% ({g(r['stored_gbps'])} of {g(r['stream_store_gbps'])} GB/s)" if r else "not run",
               r["fraction"] >= 0.8 if r else None)
     t1 = {(r["scalar"], r["dim"], r["method"]): r for r in kind(cpp, "table1")}
     if t1:
@@ -357,7 +357,7 @@ def section_batch(cpp: list[dict], py: list[dict]) -> str:
         mb = r["points"] * r["dim"] * (8 if r["scalar"] == "double" else 4) / 1e6
         rows.append([f"{r['scalar']} {r['dim']}-D", f"{r['points']:,}", f"{mb:,.0f}", g(r["stored_ns_per_point"]),
                      rate(r["stored_ns_per_point"]), g(r["stored_gbps"]), g(r["accumulated_ns_per_point"]),
-                     rate(r["accumulated_ns_per_point"]), g(r["stream_store_gbps"]), f"{100 * r['fraction']:.0f}%",
+                     rate(r["accumulated_ns_per_point"]), g(r["stream_store_gbps"]), f"{100 * r['fraction']:.1f}%",
                      status(r["fraction"] >= 0.8) if r["dim"] == 3 else "-"])
     out.append(table(["scalar, dim", "samples", "MB written", "stored ns/point", "points/s", "GB/s",
                       "accumulated ns/point", "points/s", "streaming store GB/s", "sampler / streaming store",
