@@ -36,10 +36,16 @@ endif()
 add_test(NAME cpp.properties.seed2 COMMAND threepoint_tests --gtest_filter=Properties*:Stream* --seed=20261212 --count=${_tp_count})
 
 # The same API and sampler tests built for this machine's CPU (-march=native), so that the AVX
-# paths of the sampler run too (the plain build exercises SSE2).
+# paths of the sampler run too (the plain build exercises SSE2). Under the sanitizers only the
+# sampler's tests, whose widest vectors write furthest into its tile.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native THREEPOINT_HAVE_MARCH_NATIVE)
+if(THREEPOINT_SANITIZE AND THREEPOINT_HAVE_MARCH_NATIVE)
+  threepoint_test(threepoint_tests_native cpp/main.cpp cpp/test_api.cpp)
+  target_compile_options(threepoint_tests_native PRIVATE -march=native)
+  add_test(NAME cpp.sampler.native COMMAND threepoint_tests_native --gtest_filter=*Sample*)
+endif()
 if(NOT THREEPOINT_SANITIZE)
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag(-march=native THREEPOINT_HAVE_MARCH_NATIVE)
   if(THREEPOINT_HAVE_MARCH_NATIVE)
     threepoint_test(threepoint_tests_native cpp/main.cpp cpp/test_api.cpp cpp/test_instantiate.cpp)
     target_compile_options(threepoint_tests_native PRIVATE -O2 -march=native)

@@ -284,7 +284,7 @@ class curve {
     // values per tile, per cache line; the tile is emptied after every segment (or every tile of a
     // long segment), so that computing and streaming alternate finely and overlap in the core
     constexpr std::size_t cap = 4096 / sizeof(T), line = 64 / sizeof(T);
-    alignas(64) T tile[cap + line];
+    alignas(64) T tile[cap + line + detail::scrap_points<T, N>() * N];
     std::size_t fill = 0;
     T* dst = out;
     // plain stores up to the first cache-line boundary; after that only whole lines are streamed
@@ -296,7 +296,7 @@ class curve {
       for (std::size_t i0 = 0; i0 < per_segment;) {
         const segment_type& s = segments_[r];
         const std::size_t k = std::min(per_segment - i0, (cap - fill) / N);  // fill < line here
-        sample_segment(s, i0, k, step, derivative, tile + fill);
+        sample_segment(s, i0, k, step, derivative, tile + fill, true);
         fill += k * N;
         i0 += k;
         dst = stream_lines(dst, tile, fill, head);
@@ -325,9 +325,10 @@ class curve {
 #endif
 
   // The samples i0 .. i0+count-1 of one segment (derivative 0, 1 or 2) at w = i / per_segment,
-  // row-major into out: Horner in w (sect. 1 of docs/math.md), see rows_horner.
+  // row-major into out: Horner in w (sect. 1 of docs/math.md), see rows_horner. `scrap`: out has
+  // room for detail::scrap_points() more points, which may be overwritten (rows_horner).
   static void sample_segment(const segment_type& s, std::size_t i0, std::size_t count, T step, int derivative,
-                             T* out) noexcept {
+                             T* out, bool scrap = false) noexcept {
     T k[4][N];
     const T ih = s.inv_h;
     for (int j = 0; j < N; ++j) {
@@ -339,7 +340,8 @@ class curve {
         k[0][j] = (T(2) * s.c[2].v[j] * ih) * ih; k[1][j] = (T(6) * s.c[3].v[j] * ih) * ih; k[2][j] = 0; k[3][j] = 0;
       }
     }
-    detail::rows_horner<T, N>(k, i0, count, step, out);
+    if (scrap) detail::rows_horner<T, N, true>(k, i0, count, step, out);
+    else detail::rows_horner<T, N>(k, i0, count, step, out);
   }
 
   std::vector<T> knots_;

@@ -132,7 +132,10 @@ inline void rows_horner_scalar(const T (&k)[4][N], std::size_t i0, std::size_t f
 // at w = i * step. Each value is computed by the same operations in the vector loop and in the
 // scalar loop, which does the points before the first vector-aligned point (a vector store across
 // two cache lines costs two) and the remainder.
-template <class T, int N>
+// With Scrap, out has room for scrap_points() more points, whose values are scrap: the last loop
+// step runs whole instead of the scalar loop (the streaming sampler's tile; float 3-D in 64-byte
+// vectors leaves up to 15 of 100 points per segment to the scalar loop otherwise).
+template <class T, int N, bool Scrap = false>
 inline void rows_horner(const T (&k)[4][N], std::size_t i0, std::size_t count, T step, T* out) noexcept {
   std::size_t i = 0;
 #ifdef THREEPOINT_ROW_VECTORS
@@ -145,14 +148,23 @@ inline void rows_horner(const T (&k)[4][N], std::size_t i0, std::size_t count, T
       while (peel < P && (a + peel * N * sizeof(T)) % vector_bytes != 0) ++peel;
       if (peel == P) peel = 0;  // no point starts on one: unaligned stores throughout
       rows_horner_scalar(k, i0, 0, peel, step, out);
-      const std::size_t steps = (count - peel) / P;
+      const std::size_t steps = Scrap ? (count - peel + P - 1) / P : (count - peel) / P;
       rows_horner_vectors<T, N>(k, i0 + peel, steps, step, out + peel * N,
                                 std::make_integer_sequence<int, rv::vectors>{});
-      i = peel + steps * P;
+      i = Scrap ? count : peel + steps * P;
     }
   }
 #endif
   rows_horner_scalar(k, i0, i, count, step, out);
+}
+
+// Points past the last that rows_horner_scrap may write: fewer than one loop step.
+template <class T, int N>
+constexpr std::size_t scrap_points() noexcept {
+#ifdef THREEPOINT_ROW_VECTORS
+  if constexpr (row_vectors_enabled<T>()) return std::size_t(row_vectors<T, N>::points) - 1;
+#endif
+  return 0;
 }
 
 // The N values of p into out (sample()'s end point).

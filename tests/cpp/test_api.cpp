@@ -258,6 +258,54 @@ TEST(Api, OneShotEqualsTheCurve) {
 
 namespace {
 // Outputs beyond curve::streaming_store_bytes take the non-temporal path: same values.
+// The streaming sampler (outputs of 8 MiB and more) in every shape: float and double, 1 to 4
+// coordinates, segments of 1 point up to longer than its tile, and both odd and whole numbers of
+// vector steps per segment, with positions and velocities. Every value against the segment's own
+// Horner at the same w, and nothing written past the end (its last vector step may write scrap
+// into the tile only).
+template <class T, int N>
+void expect_streamed_rows(std::size_t per, int derivative) {
+  std::mt19937_64 rng(tpt::g_seed + 23 + per + N);
+  const std::size_t bytes = std::size_t(8) << 20, n = bytes / (per * N * sizeof(T)) + 2;
+  spline<T, N> g;
+  g.points = tpt::random_points<T, N>(rng, n);
+  g.param = parameterization<T>::power(T(0.5));
+  const auto c = g.build();
+  ASSERT_TRUE(c.sample_count(per) * N * sizeof(T) >= bytes);
+  const T canary = T(-12345.5);
+  std::vector<T> buf(c.sample_count(per) * N + 64, canary);
+  ASSERT_EQ(c.sample(per, buf.data(), buf.size() - 64, derivative), status::ok);
+  const T step = T(1) / static_cast<T>(per), eps = std::numeric_limits<T>::epsilon();
+  for (std::size_t r = 0; r < c.size(); ++r) {
+    const auto& sg = c.segments()[r];
+    T scale = 0;
+    for (const auto& k : sg.c) scale += max_abs(k);
+    if (derivative == 1) scale *= T(3) * sg.inv_h;
+    for (std::size_t j = 0; j < per; ++j) {
+      const T w = static_cast<T>(j) * step;
+      const auto want = derivative == 0 ? sg.position_at(w) : sg.velocity_at(w);
+      for (int d = 0; d < N; ++d)
+        ASSERT_LE(std::fabs(buf[(r * per + j) * N + d] - want[d]), 16 * eps * scale)
+            << "segment " << r << " point " << j << " coordinate " << d << " per " << per;
+    }
+  }
+  for (std::size_t i = buf.size() - 64; i < buf.size(); ++i) ASSERT_EQ(buf[i], canary) << "written past the end";
+}
+template <class T>
+void expect_streamed_rows_all() {
+  for (std::size_t per : {std::size_t(1), std::size_t(16), std::size_t(17), std::size_t(100), std::size_t(1500)}) {
+    expect_streamed_rows<T, 1>(per, 0);
+    expect_streamed_rows<T, 2>(per, 0);
+    expect_streamed_rows<T, 3>(per, 0);
+    expect_streamed_rows<T, 4>(per, 0);
+  }
+  expect_streamed_rows<T, 3>(97, 1);
+}
+TEST(Api, StreamedSampleEveryShape) {
+  expect_streamed_rows_all<float>();
+  expect_streamed_rows_all<double>();
+}
+
 TEST(Api, LargeSampleUsesTheSameValues) {
   std::mt19937_64 rng(tpt::g_seed + 21);
   spline<double, 3> g;
