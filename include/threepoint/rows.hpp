@@ -158,7 +158,7 @@ inline void rows_horner(const T (&k)[4][N], std::size_t i0, std::size_t count, T
   rows_horner_scalar(k, i0, i, count, step, out);
 }
 
-// Points past the last that rows_horner_scrap may write: fewer than one loop step.
+// Points past the last that rows_horner<T, N, true> may write: fewer than one loop step.
 template <class T, int N>
 constexpr std::size_t scrap_points() noexcept {
 #ifdef THREEPOINT_ROW_VECTORS
