@@ -27,15 +27,10 @@ namespace threepoint {
 
 #if defined(__SSE2__)
 namespace detail {
-// The widest streaming (non-temporal) store the target has, in bytes, and one such store of the
-// values at src (any alignment) to dst (aligned to stream_bytes). float or double.
-#if defined(__AVX512F__)
-inline constexpr std::size_t stream_bytes = 64;
-#elif defined(__AVX__)
-inline constexpr std::size_t stream_bytes = 32;
-#else
-inline constexpr std::size_t stream_bytes = 16;
-#endif
+// The widest streaming (non-temporal) store the target has, in bytes: that of its widest vector
+// (rows.hpp), and one such store of the values at src (any alignment) to dst (aligned to
+// stream_bytes). float or double.
+inline constexpr std::size_t stream_bytes = vector_bytes;
 template <class T>
 inline void stream_store(T* dst, const T* src) noexcept {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "streaming stores take float or double");
