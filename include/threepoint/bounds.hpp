@@ -16,12 +16,14 @@ struct chord_deviation {
 
 namespace detail {
 
-// Component of x perpendicular to d (x itself if d == 0).
+// Component of x perpendicular to d (x itself if d == 0): x - (x.u / u.u) u with u = d / max|d_i|
+// and x scaled alike, so that no product overflows or underflows (u.u lies in [1, N]).
 template <class T, int N>
 point<T, N> perpendicular(const point<T, N>& x, const point<T, N>& d) noexcept {
-  const T dd = dot(d, d);
-  if (!(dd > 0)) return x;
-  return x - (dot(x, d) / dd) * d;
+  const T md = max_abs(d), mx = max_abs(x);
+  if (!(md > 0) || !(mx > 0)) return x;
+  const point<T, N> u = (T(1) / md) * d, xs = (T(1) / mx) * x;
+  return mx * (xs - (dot(xs, u) / dot(u, u)) * u);
 }
 
 // Distance of F(w) from the chord, from the perpendicular tangent parts A = (h m0)_perp,

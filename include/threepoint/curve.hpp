@@ -99,16 +99,21 @@ class curve {
     if (r > last_) r = last_;
     while (r > 0 && segments_[r].skipped()) --r;  // only before the first segment with h > 0
     loc.segment = r;
-    loc.w = segments_[r].skipped() ? T(0) : segments_[r].local(t);
+    // the domain end is w = 1 of the last segment exactly, also where its interval is lost in the
+    // rounding of the knots (k_r + h_r == k_r, docs/math.md)
+    loc.w = segments_[r].skipped() ? T(0) : t == knots_.back() ? T(1) : segments_[r].local(t);
     return loc;
   }
 
   // Unchecked: the caller guarantees t in the domain; outside it the end polynomials extrapolate.
+  // derivative 0, 1 or 2 (any other gives zero, as derivative_at); an empty curve gives zero.
   point_type evaluate_unchecked(T t, int derivative = 0) const noexcept {
+    if (segments_.empty()) return point_type::zero();
     const location loc = locate(t);
     return segments_[loc.segment].derivative_at(loc.w, derivative);
   }
   kinematics<T, N> kinematics_unchecked(T t) const noexcept {
+    if (segments_.empty()) return {};
     const location loc = locate(t);
     return segments_[loc.segment].kinematics_at(loc.w);
   }
@@ -148,9 +153,17 @@ class curve {
   }
   point_type operator()(T t) const { return evaluate(t); }
 
-  // Number of points sample() writes: per_segment per segment plus the final point.
+  // Number of points sample() writes: per_segment per segment plus the final point, for
+  // per_segment up to max_per_segment() (beyond it, where the count would not fit, 0).
   std::size_t sample_count(std::size_t per_segment) const noexcept {
-    return segments_.empty() ? 0 : segments_.size() * per_segment + 1;
+    return segments_.empty() || per_segment > max_per_segment() ? 0 : segments_.size() * per_segment + 1;
+  }
+  // The largest per_segment whose output, sample_count(per_segment) * N values, is an array this
+  // machine can address (its bytes fit in a ptrdiff_t); sample() refuses more (bad_parameter).
+  std::size_t max_per_segment() const noexcept {
+    if (segments_.empty()) return 0;
+    const std::size_t values = std::size_t(PTRDIFF_MAX) / (std::size_t(N) * sizeof(T));
+    return (values - 1) / segments_.size();
   }
 
   // The Table 1 workload: per segment the points at w = i / per_segment, i = 0 .. per_segment-1,
@@ -202,7 +215,7 @@ class curve {
   // sample_count(per_segment) values.
   status sample_parameters(std::size_t per_segment, T* out, std::size_t out_size) const noexcept {
     if (segments_.empty()) return status::too_few_points;
-    if (per_segment == 0) return status::bad_parameter;
+    if (per_segment == 0 || per_segment > max_per_segment()) return status::bad_parameter;
     if (out == nullptr || out_size < sample_count(per_segment)) return status::size_mismatch;
     const T step = T(1) / static_cast<T>(per_segment);
     std::size_t k = 0;
@@ -214,6 +227,7 @@ class curve {
 
   // Distance of F(t) from the chord line of the segment t belongs to (docs/math.md sect. 2).
   T chord_distance_at(T t) const noexcept {
+    if (segments_.empty()) return T(0);
     const location loc = locate(t);
     return threepoint::chord_distance(segments_[loc.segment], loc.w);
   }
@@ -239,7 +253,8 @@ class curve {
 
   status check_sample(std::size_t per_segment, const T* out, std::size_t out_size, int derivative) const noexcept {
     if (segments_.empty()) return status::too_few_points;
-    if (per_segment == 0 || derivative < 0 || derivative > 2) return status::bad_parameter;
+    if (per_segment == 0 || per_segment > max_per_segment() || derivative < 0 || derivative > 2)
+      return status::bad_parameter;
     if (out == nullptr || out_size < sample_count(per_segment) * std::size_t(N)) return status::size_mismatch;
     return status::ok;
   }
@@ -263,8 +278,11 @@ class curve {
 #else
     (void)stream;
 #endif
-    for (std::size_t r = first; r < last; ++r)
-      sample_segment(segments_[r], 0, per_segment, step, derivative, out + r * per_segment * N);
+    for (std::size_t r = first; r < last; ++r) {
+      T k[4][N];
+      row_polynomial(r, derivative, k);
+      detail::rows_horner<T, N>(k, 0, per_segment, step, out + r * per_segment * N);
+    }
   }
   // The end point, the row after the segments' rows.
   void sample_last(std::size_t per_segment, int derivative, T* out) const noexcept {
@@ -287,15 +305,17 @@ class curve {
     std::size_t head = reinterpret_cast<std::uintptr_t>(out) % sizeof(T) != 0
                            ? std::size_t(-1)  // not even T-aligned: plain stores throughout
                            : ((64 - reinterpret_cast<std::uintptr_t>(out) % 64) % 64) / sizeof(T);
-    for (std::size_t r = first; r < last; ++r)
+    for (std::size_t r = first; r < last; ++r) {
+      T k[4][N];
+      row_polynomial(r, derivative, k);
       for (std::size_t i0 = 0; i0 < per_segment;) {
-        const segment_type& s = segments_[r];
-        const std::size_t k = std::min(per_segment - i0, (cap - fill) / N);  // fill < line here
-        sample_segment(s, i0, k, step, derivative, tile + fill, true);
-        fill += k * N;
-        i0 += k;
+        const std::size_t count = std::min(per_segment - i0, (cap - fill) / N);  // fill < line here
+        detail::rows_horner<T, N, true>(k, i0, count, step, tile + fill);  // the tile has room for the scrap
+        fill += count * N;
+        i0 += count;
         dst = stream_lines(dst, tile, fill, head);
       }
+    }
     for (std::size_t i = 0; i < fill; ++i) dst[i] = tile[i];  // the last partial line
     _mm_sfence();
   }
@@ -319,12 +339,19 @@ class curve {
   }
 #endif
 
-  // The samples i0 .. i0+count-1 of one segment (derivative 0, 1 or 2) at w = i / per_segment,
-  // row-major into out: Horner in w (sect. 1 of docs/math.md), see rows_horner. `scrap`: out has
-  // room for detail::scrap_points() more points, which may be overwritten (rows_horner).
-  static void sample_segment(const segment_type& s, std::size_t i0, std::size_t count, T step, int derivative,
-                             T* out, bool scrap = false) noexcept {
-    T k[4][N];
+  // The polynomial in w of segment r's rows (derivative 0, 1 or 2), for rows_horner: Horner in w
+  // (sect. 1 of docs/math.md). A skipped segment's rows all lie at its knot, so they are the value
+  // evaluate() gives there: its position, and the derivatives of the segment locate() picks.
+  void row_polynomial(std::size_t r, int derivative, T (&k)[4][N]) const noexcept {
+    const segment_type& s = segments_[r];
+    if (s.skipped() && derivative > 0) {
+      const point_type v = evaluate_unchecked(s.t0, derivative);
+      for (int j = 0; j < N; ++j) {
+        k[0][j] = v.v[j];
+        k[1][j] = k[2][j] = k[3][j] = 0;
+      }
+      return;
+    }
     const T ih = s.inv_h;
     for (int j = 0; j < N; ++j) {
       if (derivative == 0) {
@@ -335,8 +362,6 @@ class curve {
         k[0][j] = (T(2) * s.c[2].v[j] * ih) * ih; k[1][j] = (T(6) * s.c[3].v[j] * ih) * ih; k[2][j] = 0; k[3][j] = 0;
       }
     }
-    if (scrap) detail::rows_horner<T, N, true>(k, i0, count, step, out);
-    else detail::rows_horner<T, N>(k, i0, count, step, out);
   }
 
   std::vector<T> knots_;

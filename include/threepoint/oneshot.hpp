@@ -227,9 +227,15 @@ template <class T, int N>
 inline point<T, N> catmull_rom_recursive_from_knots(const point<T, N>& pm, const point<T, N>& p0,
                                                     const point<T, N>& p1, const point<T, N>& p2, T w,
                                                     T beta) noexcept {
-  const T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta), s2 = knot_length(p1, p2, beta);
+  T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta), s2 = knot_length(p1, p2, beta);
   if (!(s1 > 0)) return p0;  // a skipped segment
   if (!(s0 > 0) || !(s2 > 0)) return catmull_rom_recursive_coincident(pm, p0, p1, p2, s0, s1, s2, w);
+  constexpr T top = std::numeric_limits<T>::max();
+  if (!(s0 + s1 <= top && s1 + s2 <= top)) {  // the weights are of degree 0 in s: halve them all
+    s0 *= T(0.5);
+    s1 *= T(0.5);
+    s2 *= T(0.5);
+  }
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
   // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
   // chords, or for chords of very different lengths (the second factor is at most 1)

@@ -132,6 +132,7 @@ template <class T, int N>
 inline T norm(const point<T, N>& a) noexcept {
   const T s2 = dot(a, a);
   if (s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max()) return std::sqrt(s2);
+  if (s2 != s2) return s2;  // a NaN coordinate (max_abs would pass over it)
   const T m = max_abs(a);
   if (!(m > 0) || !std::isfinite(m)) return m;
   T s = 0;

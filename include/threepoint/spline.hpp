@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -66,6 +67,9 @@ struct spline {
       }
       // eq. (8) as corrected by ERRATA A1: cumulative knots; times are the knots themselves
       knots[j + 1] = param.rule == knot_rule::times ? param.values[j + 1] : knots[j] + h[j];
+      if (!std::isfinite(knots[j + 1]))
+        fail(status::bad_parameter, "the knots overflow at P[" + std::to_string(j + 1) + "] (the sum of the knot "
+                                    "intervals is not finite); scale the points");
       quot[j] = make_quotient(d, h[j]);
     }
     // Tangent per knot, looking through skipped segments (docs/math.md, "zero-length segments").
@@ -108,6 +112,11 @@ struct spline {
   [[noreturn]] static void fail(status s, const std::string& what) {
     throw invalid_input(s, "threepoint: " + what);
   }
+  static std::string number(T x) {  // for messages: 9 significant digits (std::to_string prints -1e-9 as -0.000000)
+    char b[40];
+    std::snprintf(b, sizeof b, "%.9g", static_cast<double>(x));
+    return b;
+  }
 
   T value(std::size_t j) const {
     if (param.values.empty()) return rule == tangent_rule::three_point ? T(1) : T(0.5);  // classic()
@@ -125,7 +134,7 @@ struct spline {
       // ERRATA B2 (uniform, lambda = alpha of the segment's own chord), B3 / D (lambda = 1)
       if (param.rule != knot_rule::uniform) return true;
       const T lambda = value(j);
-      return lambda >= 0 && lambda < 4;
+      return lambda < 4;  // B2: 0 <= alpha < 4 loop-free, alpha < 0 no loop inside [0, 1] either
     }
     // CR: centripetal only (Yuksel, Schaefer & Keyser 2011), ends extended
     const std::size_t m = h.size();
@@ -156,7 +165,7 @@ struct spline {
       const T x = param.values[i];
       if (!std::isfinite(x)) fail(status::not_finite, std::string(name) + "[" + std::to_string(i) + "] is not finite");
       if (param.rule == knot_rule::power && x < 0)
-        fail(status::bad_parameter, "beta[" + std::to_string(i) + "] must be >= 0, got " + std::to_string(x));
+        fail(status::bad_parameter, "beta[" + std::to_string(i) + "] must be >= 0, got " + number(x));
       if (param.rule == knot_rule::times && i > 0 && !(x > param.values[i - 1]))
         fail(status::not_increasing, "times: must increase strictly, but times[" + std::to_string(i) +
                                          "] <= times[" + std::to_string(i - 1) + "]");

@@ -246,6 +246,7 @@ class stream {
 
   // ---- the state past ready_until(): extrapolate along the end tangent, then hold -----------
   // p = P_a + m (tau - tau^2 / 2H) for tau < H, velocity m (1 - tau/H): C1 into a stop at P_a + m H / 2.
+  // Computed as tau (1 - r/2) with r = tau/H < 1, which stays below tau (tau^2 or 2H could overflow).
   T horizon() const noexcept {
     if (opt_.horizon > 0) return opt_.horizon;
     if (last_h_ > 0) return last_h_;
@@ -258,8 +259,9 @@ class stream {
     if (tau < 0) tau = 0;
     kinematics<T, N> k;
     if (tau < H) {
-      k.position = pa_ + (tau - tau * tau / (T(2) * H)) * m;
-      k.velocity = (T(1) - tau / H) * m;
+      const T r = tau / H;
+      k.position = pa_ + (tau * (T(1) - T(0.5) * r)) * m;
+      k.velocity = (T(1) - r) * m;
       k.acceleration = (T(-1) / H) * m;
     } else {
       k.position = pa_ + (H / T(2)) * m;

@@ -1,6 +1,8 @@
 // Tangent rules: the derivative m_j at each knot (docs/math.md, "Tangent rules", "End conditions").
 #pragma once
 
+#include <limits>
+
 #include "point.hpp"
 
 namespace threepoint {
@@ -59,12 +61,18 @@ constexpr point<T, N> three_point_tangent(const chord_quotient<T, N>& prev, T c)
 
 // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent
 // (ERRATA C). Uniform h gives c (q_{j-1} + q_j) / 2 = alpha D_{r+1,r-1} with c = 2 alpha (eq. 3).
+// The weights are of degree 0 in h, so where h_{j-1} + h_j would overflow both are halved first.
 template <class T, int N>
 constexpr point<T, N> catmull_rom_tangent(const chord_quotient<T, N>& prev,
                                           const chord_quotient<T, N>& next, T c) noexcept {
-  const T inv = T(1) / (prev.h + next.h);
+  T hp = prev.h, hn = next.h;
+  if (!(hp + hn <= std::numeric_limits<T>::max())) {
+    hp *= T(0.5);
+    hn *= T(0.5);
+  }
+  const T inv = T(1) / (hp + hn);
   point<T, N> m{};
-  for (int i = 0; i < N; ++i) m.v[i] = c * (next.h * prev.q.v[i] + prev.h * next.q.v[i]) * inv;
+  for (int i = 0; i < N; ++i) m.v[i] = c * (hn * prev.q.v[i] + hp * next.q.v[i]) * inv;
   return m;
 }
 

@@ -105,6 +105,29 @@ TEST(Api, SampleMatchesEvaluate) {
   }
 }
 
+// A per_segment whose output could not be addressed is refused, where segments * per_segment + 1
+// would wrap around and pass the size check with a small buffer.
+TEST(Api, SampleRefusesAnOutputBeyondTheAddressSpace) {
+  const auto c = gen(tangent_rule::catmull_rom, param::power(0.5)).build();
+  const std::size_t values = std::size_t(PTRDIFF_MAX) / (2 * sizeof(double)), top = (values - 1) / c.size();
+  EXPECT_EQ(c.max_per_segment(), top);
+  EXPECT_EQ(c.sample_count(top), c.size() * top + 1);
+  EXPECT_LE(c.sample_count(top) * 2 * sizeof(double), std::size_t(PTRDIFF_MAX));
+  const std::size_t wraps = (SIZE_MAX / c.size()) + 1;  // segments * wraps wraps around to a small number
+  ASSERT_LE(2 * (c.size() * wraps + 1), 64u);
+  for (const std::size_t per : {top + 1, wraps, SIZE_MAX / 2, SIZE_MAX}) {
+    SCOPED_TRACE(per);
+    EXPECT_EQ(c.sample_count(per), 0u);
+    // the size the old check computed, wrapped modulo 2^64 (for `wraps`, 2 (segments * per + 1) <= 64);
+    // were it believed, the sampler would write past this buffer
+    const std::size_t claimed = 2 * (c.size() * per + 1);
+    std::vector<double> buf(64);
+    EXPECT_EQ(c.sample(per, buf.data(), claimed), status::bad_parameter);
+    EXPECT_EQ(c.sample_parallel(per, buf.data(), claimed), status::bad_parameter);
+    EXPECT_EQ(c.sample_parameters(per, buf.data(), claimed), status::bad_parameter);
+  }
+}
+
 TEST(Api, EndConditions) {
   for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
     auto g = gen(rule, param::power(0.5));
@@ -178,6 +201,126 @@ TEST(Api, ExtremeCoordinatesStayFinite) {
         for (std::size_t r = 0; r < c.size(); ++r) EXPECT_TRUE(std::isfinite(c.max_chord_deviation(r).distance));
       }
   }
+}
+
+// The chord deviation scales with the points (uniform knots: the curve is affine invariant), also
+// where the squares of the chord overflow or underflow.
+template <class T>
+void expect_deviation_scales(std::initializer_list<T> scales) {
+  using Q = pt<T, 2>;
+  const std::vector<Q> base{{{0, 0}}, {{1, 0}}, {{2, 1}}, {{3, 1}}, {{3, 3}}};
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom}) {
+    std::vector<T> ref;
+    for (const T s : scales) {
+      std::vector<Q> pts;
+      for (const Q& p : base) pts.push_back(s * p);
+      const auto c = rule == tangent_rule::three_point ? three_point_spline(pts, parameterization<T>::uniform(T(1)))
+                                                       : catmull_rom_spline(pts, parameterization<T>::uniform(T(0.5)));
+      std::vector<T> got;
+      for (std::size_t r = 0; r < c.size(); ++r) got.push_back(c.max_chord_deviation(r).distance / s);
+      for (T t = 0; t <= c.domain_end(); t += T(0.25)) got.push_back(c.chord_distance_at(t) / s);
+      if (ref.empty()) ref = got;
+      for (std::size_t i = 0; i < got.size(); ++i)
+        EXPECT_NEAR(got[i], ref[i], 8 * std::numeric_limits<T>::epsilon()) << "scale " << s << " value " << i;
+    }
+    EXPECT_GT(ref[1], T(0.03));  // a real deviation, not the zero a NaN chord used to give
+  }
+}
+TEST(Api, ChordDeviationAtExtremeScales) {
+  expect_deviation_scales<double>({1.0, 1e-170, 1e-100, 1e100, 1e160, 1e300});
+  expect_deviation_scales<float>({1.0f, 1e-30f, 1e-20f, 1e20f, 1e30f});
+}
+
+TEST(Api, NormOfANaNIsNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(norm(P2{{nan, 0}})));
+  EXPECT_TRUE(std::isnan(norm(P2{{nan, nan}})));
+  EXPECT_TRUE(std::isnan(norm(P2{{1e200, nan}})));
+  EXPECT_NEAR(norm(P2{{3e200, 4e200}}), 5e200, 2e185);  // the scaled path: within 2 ulp
+}
+
+// Knots whose running sum overflows are refused, not turned into an infinite domain.
+TEST(Api, KnotsThatOverflowAreRefused) {
+  std::vector<P2> pts;
+  for (int i = 0; i < 50; ++i) pts.push_back(P2{{i % 2 ? 5e306 : 0.0, 0}});
+  expect_error(gen(tangent_rule::three_point, param::power(1.0), pts), status::bad_parameter, "the knots overflow at P[");
+  expect_error(gen(tangent_rule::catmull_rom, param::power(1.0), pts), status::bad_parameter, "the knots overflow");
+  pts.resize(30);  // 29 intervals of 5e306: 1.45e308, within range
+  const auto c = gen(tangent_rule::catmull_rom, param::power(1.0), pts).build();
+  EXPECT_TRUE(std::isfinite(c.domain_end()));
+  EXPECT_LE(tpt::dist_inf(c.evaluate_clamped(c.domain_end()), pts.back()), 1e-15 * 5e306);
+}
+
+// Eq. (9)'s weights h_j / (h_{j-1} + h_j) where the sum of the intervals overflows: the tangent is
+// the one at scale 1, scaled (similarity invariance), not zero.
+TEST(Api, CatmullRomTangentWhereTheIntervalsSumOverInfinity) {
+  for (const double T0 : {1.0, 1e300, 1e308}) {
+    const auto c = catmull_rom_spline(std::vector<pt<double, 1>>{{{0}}, {{1}}, {{3}}}, param::timestamps({-T0, 0, T0}));
+    EXPECT_NEAR(c.evaluate(0.0, 1)[0] * T0, 1.5, 1e-14) << T0;  // (1/T + 2/T) / 2
+  }
+  // (with the power rule the knots themselves would overflow, and are refused.) The one-shot form has
+  // no knots: beta 2 and chords near 1e154 give intervals s = |D|^2 whose sums overflow.
+  const std::vector<P2> base{{{0, 0}}, {{1, 0}}, {{1.2, 0.7}}, {{2, 1}}};
+  for (const double s : {1e150, 1.1e154}) {
+    std::vector<P2> pts;
+    for (const P2& p : base) pts.push_back(s * p);
+    for (int i = 0; i <= 8; ++i) {
+      const double w = i / 8.0;
+      const P2 fa = detail::catmull_rom_recursive_from_knots(base[0], base[1], base[2], base[3], w, 2.0);
+      const P2 fb = detail::catmull_rom_recursive_from_knots(pts[0], pts[1], pts[2], pts[3], w, 2.0);
+      EXPECT_LE(tpt::dist_inf((1 / s) * fb, fa), 1e-14) << s << " w " << w;
+      const P2 ga = catmull_rom_recursive_at(base[0], base[1], base[2], base[3], w, 2.0);
+      const P2 gb = catmull_rom_recursive_at(pts[0], pts[1], pts[2], pts[3], w, 2.0);
+      EXPECT_LE(tpt::dist_inf((1 / s) * gb, ga), 1e-14) << s << " w " << w;
+    }
+  }
+}
+
+// Every row sample() writes is the value evaluate() gives at that row's parameter, also the rows of
+// a skipped segment (a repeated point), whose derivatives are those of the segment after it.
+TEST(Api, SampleRowsAreEvaluations) {
+  std::vector<P2> dup = square;
+  dup.insert(dup.begin() + 2, dup[2]);        // interior
+  dup.insert(dup.begin(), dup[0]);            // leading
+  dup.push_back(dup.back());                  // trailing
+  for (tangent_rule rule : {tangent_rule::three_point, tangent_rule::catmull_rom})
+    for (const auto& p : {param::power(0.5), param::power(1.0)}) {
+      const auto c = gen(rule, p, dup).build();
+      const std::size_t per = 4, rows = c.sample_count(per);
+      std::vector<double> t(rows), out(rows * 2);
+      ASSERT_EQ(c.sample_parameters(per, t.data(), t.size()), status::ok);
+      for (int d = 0; d <= 2; ++d) {
+        ASSERT_EQ(c.sample(per, out.data(), out.size(), d), status::ok);
+        for (std::size_t i = 0; i < rows; ++i) {
+          const P2 want = c.evaluate(t[i], d), got{{out[2 * i], out[2 * i + 1]}};
+          EXPECT_LE(tpt::dist_inf(got, want), 1e-12 * (1 + max_abs(want))) << "row " << i << " derivative " << d;
+        }
+      }
+    }
+}
+
+// The domain end is the last point, also where the last interval is lost in the rounding of the
+// knots (k + h == k).
+TEST(Api, DomainEndIsTheLastPoint) {
+  const std::vector<P2> pts{{{0, 0}}, {{1e17, 0}}, {{0, 0}}, {{0, 1}}, {{0, 2}}};
+  const auto c = gen(tangent_rule::three_point, param::power(1.0), pts).build();
+  ASSERT_EQ(c.knots()[3], c.knots()[4]);  // 2e17 + 1 == 2e17
+  EXPECT_EQ(c.evaluate(c.domain_end()), pts.back());
+  EXPECT_EQ(c.evaluate_clamped(1e300), pts.back());
+}
+
+TEST(Api, AnEmptyCurveGivesZeroNotACrash) {
+  const curve<double, 2> c;
+  EXPECT_EQ(c.evaluate_clamped(0.0), (P2{{0, 0}}));
+  EXPECT_EQ(c.evaluate_unchecked(1.0, 1), (P2{{0, 0}}));
+  EXPECT_EQ(c.kinematics_clamped(0.0).position, (P2{{0, 0}}));
+  EXPECT_EQ(c.chord_distance_at(0.0), 0.0);
+  P2 out{};
+  EXPECT_EQ(c.try_evaluate(0.0, 0, out), status::too_few_points);
+}
+
+TEST(Api, NegativeBetaMessageShowsTheValue) {
+  expect_error(gen(tangent_rule::three_point, param::power(-1e-9)), status::bad_parameter, "must be >= 0, got -1e-09");
 }
 
 // A user vector type: any struct with a vector_traits specialisation.

@@ -230,11 +230,11 @@ bool self_intersects(const hermite_segment<double, 2>& s, int M = 600) {
 
 TEST(Properties, LoopFreedom) {
   std::mt19937_64 rng(tpt::g_seed + 4);
-  std::uniform_real_distribution<double> ua(0.0, 3.9), ub(0.0, 3.0);
+  std::uniform_real_distribution<double> ua(-3.0, 3.9), ub(0.0, 3.0);  // ERRATA B2: alpha < 0 too
   int loops_found = 0, loop_cases = 0;
   for (int it = 0; it < tpt::g_count; ++it) {
     const auto pts = tpt::random_points<double, 2>(rng, 6);
-    // guaranteed: uniform TPS 0 <= alpha < 4, recursive TPS any beta, centripetal CR
+    // guaranteed: uniform TPS alpha < 4, recursive TPS any beta, centripetal CR
     const config guaranteed[] = {{tangent_rule::three_point, knot_rule::uniform, ua(rng), "tps alpha"},
                                  {tangent_rule::three_point, knot_rule::power, ub(rng), "tps beta"},
                                  {tangent_rule::catmull_rom, knot_rule::power, 0.5, "centripetal"}};

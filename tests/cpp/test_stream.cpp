@@ -222,6 +222,31 @@ TEST(Stream, LatePointExtrapolatesHoldsAndRejoins) {
   }
 }
 
+// t -> S t with the points unchanged is the same motion in slower time, so the tail at the same
+// fraction of its horizon is at the same position for every S. At S = 1e200, tau^2 overflowed.
+TEST(Stream, TailScalesWithTheKnots) {
+  for (const method& m : methods) {
+    if (m.knots != knot_rule::uniform) continue;  // uniform knots: the horizon is time_scale
+    SCOPED_TRACE(m.name);
+    std::vector<P3> ref;
+    for (const double scale : {1.0, 1e100, 1e200, 1e300}) {
+      auto o = options_of(m);
+      o.time_scale = scale;
+      stream<double, 3> s(o);
+      for (int i = 0; i < 4; ++i) ASSERT_EQ(s.push(P3{{double(i), double(i % 2), 1}}), status::ok);
+      std::vector<P3> got;
+      for (const double f : {0.0, 0.25, 0.5, 0.75, 0.999, 1.0, 2.0}) {
+        kinematics<double, 3> k;
+        ASSERT_EQ(s.peek(s.ready_until() + f * scale, k), status::ok);
+        ASSERT_TRUE(all_finite(k.position)) << scale << " " << f;
+        got.push_back(k.position);
+      }
+      if (ref.empty()) ref = got;
+      for (std::size_t i = 0; i < got.size(); ++i) EXPECT_LE(tpt::dist_inf(got[i], ref[i]), 1e-14) << scale << " " << i;
+    }
+  }
+}
+
 TEST(Stream, RejectsBadInputAndKeepsItsState) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   opts timed;
