@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -77,13 +79,23 @@ inline bool require_float(const any_array& a, const char* name) {
   type_fail(std::string(name) + ": dtype " + dtype_name(a.dtype()) + " is not supported; pass float64 or float32");
 }
 
+// x as T; a finite x beyond T's range is refused rather than turned into an infinity.
+template <class T>
+inline T narrow(double x, const char* name) {
+  const T v = static_cast<T>(x);
+  if (std::isinf(v) && std::isfinite(x))
+    fail(tp::status::not_finite, std::string(name) + ": " + number(x) + " does not fit in float32 (largest " +
+                                     number(double(std::numeric_limits<T>::max())) + "); pass float64 [not_finite]");
+  return v;
+}
+
 // Element (i) or (i, j) of a float32/float64 array with any strides, as T.
 template <class T>
-inline T element(const any_array& a, bool f32, std::size_t i, std::size_t j = 0) {
+inline T element(const any_array& a, bool f32, const char* name, std::size_t i, std::size_t j = 0) {
   const std::int64_t off = static_cast<std::int64_t>(i) * a.stride(0) +
                            (a.ndim() > 1 ? static_cast<std::int64_t>(j) * a.stride(1) : 0);
   if (f32) return static_cast<T>(static_cast<const float*>(a.data())[off]);
-  return static_cast<T>(static_cast<const double*>(a.data())[off]);
+  return narrow<T>(static_cast<const double*>(a.data())[off], name);
 }
 
 // Points: shape (n, N), float32 or float64 of the expected kind, any strides (copied once).
@@ -95,7 +107,7 @@ std::vector<tp::point<T, N>> read_points(const any_array& a, const char* name) {
                            shape_string(a)).c_str());
   std::vector<tp::point<T, N>> pts(a.shape(0));
   for (std::size_t i = 0; i < pts.size(); ++i)
-    for (int j = 0; j < N; ++j) pts[i].v[j] = element<T>(a, f32, i, static_cast<std::size_t>(j));
+    for (int j = 0; j < N; ++j) pts[i].v[j] = element<T>(a, f32, name, i, static_cast<std::size_t>(j));
   return pts;
 }
 
@@ -107,7 +119,7 @@ tp::point<T, N> read_point(const any_array& a, const char* name) {
     throw nb::value_error((std::string(name) + ": expected shape (" + std::to_string(N) + ",), got " +
                            shape_string(a)).c_str());
   tp::point<T, N> p{};
-  for (int j = 0; j < N; ++j) p.v[j] = element<T>(a, f32, static_cast<std::size_t>(j));
+  for (int j = 0; j < N; ++j) p.v[j] = element<T>(a, f32, name, static_cast<std::size_t>(j));
   return p;
 }
 
@@ -118,7 +130,7 @@ std::vector<T> read_values(const any_array& a, const char* name) {
   if (a.ndim() != 1)
     throw nb::value_error((std::string(name) + ": expected a 1-D array, got shape " + shape_string(a)).c_str());
   std::vector<T> v(a.shape(0));
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = element<T>(a, f32, i);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = element<T>(a, f32, name, i);
   return v;
 }
 
@@ -126,7 +138,10 @@ std::vector<T> read_values(const any_array& a, const char* name) {
 template <class T>
 nb::object new_array(std::initializer_list<std::size_t> shape, T*& data) {
   std::size_t n = 1;
-  for (std::size_t s : shape) n *= s;
+  for (std::size_t s : shape) {
+    if (s != 0 && n > std::size_t(PTRDIFF_MAX) / sizeof(T) / s) throw std::bad_alloc();  // numpy's MemoryError
+    n *= s;
+  }
   T* buf = new T[n == 0 ? 1 : n];  // not zero-filled: every caller writes all of it
   nb::capsule owner(buf, [](void* p) noexcept { delete[] static_cast<T*>(p); });
   data = buf;
@@ -149,6 +164,15 @@ inline tp::tangent_rule rule_of(const std::string& method) {
   if (method == "tps") return tp::tangent_rule::three_point;
   if (method == "catmull_rom") return tp::tangent_rule::catmull_rom;
   throw nb::value_error(("method: must be 'tps' or 'catmull_rom', got '" + method + "'").c_str());
+}
+
+// per_segment within curve::max_per_segment(): beyond it the output would not fit in memory.
+template <class C>
+void check_per_segment(const C& c, std::size_t per) {
+  if (per > c.max_per_segment())
+    throw nb::value_error(("per_segment: at most " + std::to_string(c.max_per_segment()) + " for " +
+                           std::to_string(c.size()) + " segments (beyond it the output cannot be addressed), got " +
+                           std::to_string(per)).c_str());
 }
 
 inline int check_derivative(int d) {

@@ -177,6 +177,7 @@ class py_curve {
       using T = typename C::scalar;
       constexpr int N = C::dim;
       const std::size_t per = static_cast<std::size_t>(per_segment);
+      check_per_segment(c, per);
       const std::size_t rows = c.sample_count(per);
       T* out = nullptr;
       nb::object a = new_array<T>({rows, std::size_t(N)}, out);
@@ -208,7 +209,9 @@ class py_curve {
       using C = std::decay_t<decltype(c)>;
       using T = typename C::scalar;
       constexpr int N = C::dim;
-      const std::size_t per = static_cast<std::size_t>(per_segment), rows = c.sample_count(per);
+      const std::size_t per = static_cast<std::size_t>(per_segment);
+      check_per_segment(c, per);
+      const std::size_t rows = c.sample_count(per);
       if (out.dtype() != nb::dtype<T>())
         throw nb::type_error(sizeof(T) == 8 ? "out: must be a float64 array (the curve is float64)"
                                             : "out: must be a float32 array (the curve is float32)");
@@ -265,14 +268,17 @@ class py_curve {
   }
 
  private:
-  // t as T; under the "raise" policy every value must be finite and inside [k_0, k_{n-1}].
+  // t as T; every value must be finite (a NaN would otherwise clamp to k_0, or extrapolate to NaN),
+  // and under the "raise" policy inside [k_0, k_{n-1}].
   template <class T, class C>
   static std::vector<T> parameters(const C& c, const any_array& t, outside_policy pol) {
     std::vector<T> ts = read_values<T>(t, "t");
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      if (!std::isfinite(ts[i]))
+        fail(pol == outside_policy::raise ? tp::status::out_of_domain : tp::status::not_finite,
+             "t: t[" + std::to_string(i) + "] = " + number(double(ts[i])) + " is not finite");
     if (pol == outside_policy::raise) {
       for (std::size_t i = 0; i < ts.size(); ++i) {
-        if (!std::isfinite(ts[i]))
-          fail(tp::status::out_of_domain, "t: t[" + std::to_string(i) + "] = " + number(double(ts[i])) + " is not finite");
         if (!c.in_domain(ts[i]))
           fail(tp::status::out_of_domain,
                "t: t[" + std::to_string(i) + "] = " + number(double(ts[i])) + " is outside the domain [" +

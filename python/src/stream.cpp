@@ -77,6 +77,7 @@ class py_stream {
 
   void reset() {
     std::visit([](auto& s) { s.reset(); }, s_);
+    last_time_ = 0;
   }
 
   void push(const any_array& p, std::optional<double> time) {
@@ -121,8 +122,12 @@ class py_stream {
         fail_status(tp::status::bad_parameter, "retarget: this stream is timestamped; pass time= (the time of p)");
       if (!s.timed() && time)
         fail_status(tp::status::bad_parameter, "retarget: this stream sets its own knots; time= is for timestamped streams");
-      const tp::status st = time ? s.retarget(q, static_cast<T>(at), static_cast<T>(*time)) : s.retarget(q, static_cast<T>(at));
-      if (st == tp::status::ok) return;
+      const T at_t = narrow<T>(at, "retarget: at");
+      const tp::status st = time ? s.retarget(q, at_t, narrow<T>(*time, "retarget: time")) : s.retarget(q, at_t);
+      if (st == tp::status::ok) {
+        if (time) last_time_ = *time;
+        return;
+      }
       switch (st) {
         case tp::status::not_finite:
           fail_status(st, !tp::all_finite(q) ? "retarget: p is not finite"
@@ -143,7 +148,9 @@ class py_stream {
     }, s_);
   }
 
-  // Values at each t; `advance` moves the clock (stream::evaluate), otherwise stream::peek.
+  // Values at each t (stream::peek), then, with `advance`, the clock moves to the latest t
+  // (stream::sample). Every t is checked before the clock moves, so a rejected call leaves the
+  // stream as it was. The GIL stays held: the stream is mutable state that push() also changes.
   nb::object evaluate(const any_array& t, int derivative, bool advance) {
     check_derivative(derivative);
     return std::visit([&](auto& s) {
@@ -153,22 +160,10 @@ class py_stream {
       const std::vector<T> ts = read_values<T>(t, "t");
       T* out = nullptr;
       nb::object a = new_array<T>({ts.size(), std::size_t(N)}, out);
-      std::size_t bad = ts.size();
-      tp::status st = tp::status::ok;
-      {
-        nb::gil_scoped_release nogil;
-        for (std::size_t i = 0; i < ts.size(); ++i) {
-          tp::kinematics<T, N> k;
-          st = advance ? s.sample(ts[i], k) : s.peek(ts[i], k);
-          if (st != tp::status::ok) {
-            bad = i;
-            break;
-          }
-          const tp::point<T, N>& p = derivative == 0 ? k.position : derivative == 1 ? k.velocity : k.acceleration;
-          for (int j = 0; j < N; ++j) out[i * N + j] = p.v[j];
-        }
-      }
-      if (bad < ts.size()) sample_fail(s, st, bad, double(ts[bad]));
+      sample_all(s, ts, advance, advance ? "evaluate" : "peek", [&](std::size_t i, const tp::kinematics<T, N>& k) {
+        const tp::point<T, N>& p = derivative == 0 ? k.position : derivative == 1 ? k.velocity : k.acceleration;
+        for (int j = 0; j < N; ++j) out[i * N + j] = p.v[j];
+      });
       return a;
     }, s_);
   }
@@ -183,25 +178,13 @@ class py_stream {
       T *p = nullptr, *v = nullptr, *acc = nullptr;
       nb::object ap = new_array<T>({m, std::size_t(N)}, p), av = new_array<T>({m, std::size_t(N)}, v),
                  aa = new_array<T>({m, std::size_t(N)}, acc);
-      std::size_t bad = m;
-      tp::status st = tp::status::ok;
-      {
-        nb::gil_scoped_release nogil;
-        for (std::size_t i = 0; i < m; ++i) {
-          tp::kinematics<T, N> k;
-          st = advance ? s.sample(ts[i], k) : s.peek(ts[i], k);
-          if (st != tp::status::ok) {
-            bad = i;
-            break;
-          }
-          for (int j = 0; j < N; ++j) {
-            p[i * N + j] = k.position.v[j];
-            v[i * N + j] = k.velocity.v[j];
-            acc[i * N + j] = k.acceleration.v[j];
-          }
+      sample_all(s, ts, advance, "kinematics", [&](std::size_t i, const tp::kinematics<T, N>& k) {
+        for (int j = 0; j < N; ++j) {
+          p[i * N + j] = k.position.v[j];
+          v[i * N + j] = k.velocity.v[j];
+          acc[i * N + j] = k.acceleration.v[j];
         }
-      }
-      if (bad < m) sample_fail(s, st, bad, double(ts[bad]));
+      });
       return nb::make_tuple(ap, av, aa);
     }, s_);
   }
@@ -260,7 +243,7 @@ class py_stream {
     if (!s.timed() && time)
       fail_status(tp::status::bad_parameter,
                   what + ": this stream sets its own knots; time= is for timestamped streams (times=True)");
-    const tp::status st = time ? s.push(p, static_cast<T>(*time)) : s.push(p);
+    const tp::status st = time ? s.push(p, narrow<T>(*time, (what + ": time").c_str())) : s.push(p);
     if (st == tp::status::ok) {
       last_time_ = time ? *time : 0.0;
       return;
@@ -268,8 +251,12 @@ class py_stream {
     switch (st) {
       case tp::status::not_finite:
         fail_status(st, what + (tp::all_finite(p) ? ": time is not finite" : ": the point is not finite"));
-      case tp::status::not_increasing:
-        fail_status(st, what + ": time=" + number(*time) + " must be later than the previous time " + number(last_time_));
+      case tp::status::not_increasing: {
+        std::string msg = what + ": time=" + number(*time) + " must be later than the previous time " + number(last_time_);
+        if (*time > last_time_)  // later as given, the same once rounded to float32
+          msg += " (in float32 both are " + number(double(static_cast<T>(*time))) + "; use dtype=float64)";
+        fail_status(st, msg);
+      }
       case tp::status::history_full:
         fail_status(st, what + ": the stream holds history= segments the clock has not passed yet; sample "
                                 "further first, or raise history=");
@@ -279,21 +266,36 @@ class py_stream {
     }
   }
 
+  // peek at every t, handing each result to `put`; the first rejected t raises, naming it, before
+  // anything changes. Then, with `advance`, the clock moves to the latest t (stream::sample).
+  template <class T, int N, class Put>
+  static void sample_all(tp::stream<T, N>& s, const std::vector<T>& ts, bool advance, const char* what, Put&& put) {
+    tp::kinematics<T, N> k;
+    std::size_t latest = ts.size();
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      const tp::status st = s.peek(ts[i], k);
+      if (st != tp::status::ok) sample_fail(s, st, i, double(ts[i]), what);
+      put(i, k);
+      if (latest == ts.size() || ts[i] > ts[latest]) latest = i;
+    }
+    if (advance && latest < ts.size()) s.sample(ts[latest], k);  // accepted: peek accepted it
+  }
+
   template <class S>
-  [[noreturn]] static void sample_fail(const S& s, tp::status st, std::size_t i, double t) {
-    const std::string at = "t[" + std::to_string(i) + "] = " + number(t);
+  [[noreturn]] static void sample_fail(const S& s, tp::status st, std::size_t i, double t, const char* what) {
+    const std::string w = what, at = "t[" + std::to_string(i) + "] = " + number(t);
     switch (st) {
-      case tp::status::not_ready: fail_status(st, "evaluate: the stream has no point yet");
-      case tp::status::not_finite: fail_status(st, "evaluate: " + at + " is not finite");
+      case tp::status::not_ready: fail_status(st, w + ": the stream has no point yet");
+      case tp::status::not_finite: fail_status(st, w + ": " + at + " is not finite");
       case tp::status::out_of_domain:
-        fail_status(st, "evaluate: " + at + " precedes the oldest retained segment (domain_begin = " +
+        fail_status(st, w + ": " + at + " precedes the oldest retained segment (domain_begin = " +
                             number(double(s.domain_begin())) + "; raise history= to keep more)");
-      default: fail_status(st, "evaluate: " + at + " could not be evaluated");
+      default: fail_status(st, w + ": " + at + " could not be evaluated");
     }
   }
 
   any_stream s_;
-  double last_time_ = 0;  // the time of the newest accepted point, for messages
+  double last_time_ = 0;  // the time of the newest accepted point (push or retarget), for messages
 };
 
 }  // namespace
@@ -319,6 +321,7 @@ void bind_stream(nb::module_& m) {
       .def_prop_ro("clock", &py_stream::clock)
       .def_prop_ro("domain_begin", &py_stream::domain_begin)
       .def_prop_ro("ready", &py_stream::ready)
+      .def("copy", [](const py_stream& s) { return py_stream(s); })
       .def("reset", &py_stream::reset)
       .def("push", &py_stream::push, nb::arg("p"), nb::arg("time").none() = nb::none())
       .def("push_many", &py_stream::push_many, nb::arg("points"), nb::arg("times").none() = nb::none())

@@ -21,6 +21,8 @@ def as_float_array(value: Any, name: str) -> np.ndarray:
         raise ValueError(f"{name}: cannot be read as an array ({e})") from None
     if a.dtype.kind in "iu":
         return a.astype(np.float64)
+    if a.dtype.kind == "f" and not a.dtype.isnative:  # byte-swapped float32/float64: the same numbers
+        a = a.astype(a.dtype.newbyteorder("="))
     if a.dtype not in FLOAT_DTYPES:
         raise TypeError(f"{name}: dtype {a.dtype} is not supported; pass float64 or float32")
     return a
@@ -57,13 +59,19 @@ def as_vector(value: Any, name: str, dim: int) -> np.ndarray:
     return a
 
 
-def as_index(value: Any, name: str) -> int:
+def as_index(value: Any, name: str, lo: int | None = None, hi: int | None = None, rule: str | None = None) -> int:
+    """An integer, within [lo, hi] when they are given (else a ValueError: `rule`, or the bound it breaks)."""
     if isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name}: must be an integer, got {value!r}")
     try:
-        return operator.index(value)
+        v = operator.index(value)
     except TypeError:
         raise TypeError(f"{name}: must be an integer, got {value!r}") from None
+    if lo is not None and v < lo:
+        raise ValueError(f"{name}: {rule or f'must be at least {lo}'}, got {v}")
+    if hi is not None and v > hi:
+        raise ValueError(f"{name}: {rule or f'must be at most {hi}'}, got {v}")
+    return v
 
 
 def as_number(value: Any, name: str) -> float:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import math
 import os
 import sys
 from pathlib import Path
@@ -35,7 +36,17 @@ def _add_curve_options(p: argparse.ArgumentParser, *, times_help: str) -> None:
     g.add_argument("--time-column", metavar="NAME", help=times_help)
     p.add_argument("--columns", metavar="A,B,..", help="the coordinate columns (default: every column but the time)")
     p.add_argument("--dtype", choices=("float64", "float32"), default="float64", help="scalar type (default float64)")
-    p.add_argument("--precision", type=int, default=10, help="significant digits written (default 10)")
+    p.add_argument("--precision", type=_digits, default=10, help="significant digits written, 1 to 40 (default 10)")
+
+
+def _digits(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if not 1 <= v <= 40:
+        raise argparse.ArgumentTypeError(f"must be 1 to 40 significant digits, got {text!r}")
+    return v
 
 
 def _knot_kwargs(args) -> dict:
@@ -50,9 +61,13 @@ def _open_in(path: str) -> IO[str]:
     if path == "-":
         return sys.stdin
     try:
-        return open(path, newline="")
+        return open(path, newline="", encoding="utf-8-sig")  # a byte-order mark is not part of the header
     except OSError as e:
         raise CliError(f"cannot read {path}: {e.strerror}") from None
+
+
+def _not_text(where: str, e: UnicodeDecodeError) -> CliError:
+    return CliError(f"{where}: not UTF-8 text (byte 0x{e.object[e.start]:02x} at offset {e.start} of a block)")
 
 
 def _open_out(path: str) -> IO[str]:
@@ -106,7 +121,10 @@ class Columns:
             )
         self.width = len(names)
         self.names = [names[i] for i in self.coords]
+        # the parameter column of the output; without a time column, "t" unless a coordinate has that name
         self.time_name = names[self.time] if self.time is not None else "t"
+        while self.time is None and self.time_name in self.names:
+            self.time_name += "_"
 
 
 def _read_table(f: IO[str], where: str, args, progress: Progress) -> tuple[Columns, np.ndarray, np.ndarray | None]:
@@ -114,7 +132,7 @@ def _read_table(f: IO[str], where: str, args, progress: Progress) -> tuple[Colum
     cols: Columns | None = None
     rows: list[list[float]] = []
     for lineno, line in enumerate(f, 1):
-        text = line.strip()
+        text = line.lstrip("\ufeff").strip() if lineno == 1 else line.strip()
         if not text or text.startswith("#"):
             continue
         fields = _split(text)
@@ -159,6 +177,8 @@ def cmd_interpolate(args) -> int:
     f = _open_in(args.input)
     try:
         cols, points, times = _read_table(f, where, args, progress)
+    except UnicodeDecodeError as e:
+        raise _not_text(where, e) from None
     finally:
         if f is not sys.stdin:
             f.close()
@@ -218,8 +238,8 @@ def _plot_interpolation(curve, path: str) -> None:
 
 # ---- threepoint stream ------------------------------------------------------------------------
 def cmd_stream(args) -> int:
-    if not args.rate > 0:
-        raise CliError(f"--rate: must be > 0, got {args.rate}")
+    if not (math.isfinite(args.rate) and args.rate > 0):
+        raise CliError(f"--rate: must be a finite number > 0, got {args.rate}")
     out, err = sys.stdout, sys.stderr
     method = "tps" if args.method == "tps" else "catmull_rom"
     kwargs = _knot_kwargs(args)
@@ -246,9 +266,16 @@ def cmd_stream(args) -> int:
         next_k = last + 1
 
     lineno = 0
-    for line in iter(sys.stdin.readline, ""):
+    lines = iter(sys.stdin.readline, "")
+    while True:
+        try:
+            line = next(lines)
+        except StopIteration:
+            break
+        except UnicodeDecodeError as e:
+            raise _not_text("<stdin>", e) from None
         lineno += 1
-        text = line.strip()
+        text = line.lstrip("\ufeff").strip() if lineno == 1 else line.strip()
         if not text or text.startswith("#"):
             continue
         fields = _split(text)

@@ -24,7 +24,7 @@ class Curve:
     Build one with :class:`ThreePointSpline` or :class:`CatmullRomSpline`.
     """
 
-    __slots__ = ("_c", "_points", "_knot_rule", "_values")
+    __slots__ = ("_c", "_points", "_knot_rule", "_values", "_build")
 
     _method = "tps"
     _default_alpha = 1.0
@@ -51,7 +51,12 @@ class Curve:
         self._points = np.array(pts, copy=True)
         self._points.setflags(write=False)
         self._knot_rule = rule
-        self._values = values
+        self._values = np.array(values, copy=True)  # not a view of the caller's array
+        # what pickle and deepcopy rebuild the curve from (the C++ curve is rebuilt, not copied)
+        ends = {"start": start if start is None or isinstance(start, str) else np.array(start, copy=True)}
+        if self._method != "tps":
+            ends["end"] = end if end is None or isinstance(end, str) else np.array(end, copy=True)
+        self._build = ({given: self._values if np.ndim(raw) == 1 else self._values[0]} if given else {}) | ends
 
     # ---- what the curve is -------------------------------------------------------------------
     @property
@@ -122,7 +127,7 @@ class Curve:
         also for NaN), 'clamp' into the domain, or 'extrapolate' the end polynomials. At an interior
         knot the second derivative is two-valued; the right-hand value is returned.
         """
-        d = _args.as_index(derivative, "derivative")
+        d = _args.as_index(derivative, "derivative", 0, 2, "must be 0, 1 or 2")
         ta = _args.t_array(t)
         out = self._c.evaluate(ta.reshape(-1), d, outside)
         return out.reshape(ta.shape + (self.dim,))
@@ -166,17 +171,18 @@ class Curve:
         into shares of at least 4 MiB, so large outputs are written at the memory's speed rather
         than one core's; ``1``: the calling thread only. The GIL is released either way.
         """
-        n = _args.as_index(per_segment, "per_segment")
-        d = _args.as_index(derivative, "derivative")
-        k = 0 if workers is None else _args.as_index(workers, "workers")
-        if workers is not None and not 1 <= k <= 256:
-            raise ValueError(f"workers: must be None or an integer from 1 to 256, got {k}")
+        n = _args.as_index(per_segment, "per_segment", 1, 2**63 - 1)
+        d = _args.as_index(derivative, "derivative", 0, 2, "must be 0, 1 or 2")
+        k = 0 if workers is None else _args.as_index(workers, "workers", 1, 256, "must be None or an integer from 1 to 256")
         if out is None:
             return self._c.sample(n, d, bool(return_t), k)
         if not isinstance(out, np.ndarray):
             raise TypeError(f"out: must be a numpy array, got {type(out).__name__}")
         if return_t:
             raise ValueError("out: cannot be combined with return_t=True")
+        if out.dtype != self.dtype:  # also a byte-swapped one: the core writes native numbers
+            raise TypeError(f"out: must be a {self.dtype.name} array in native byte order (the curve is "
+                            f"{self.dtype.name}), got {out.dtype.str}")
         if not out.flags.writeable:
             raise ValueError("out: must be writeable")
         self._c.sample_into(n, d, out, k)
@@ -200,6 +206,12 @@ class Curve:
         """Distance of F(t) from the chord line of the segment t belongs to (shape of t)."""
         ta = _args.t_array(t)
         return self._c.chord_distance(ta.reshape(-1), outside).reshape(ta.shape)
+
+    def __reduce__(self) -> tuple:
+        return (_rebuild, (type(self), self._points, self._build))
+
+    def __copy__(self) -> Curve:
+        return self  # immutable
 
     def __repr__(self) -> str:
         vals = self._values
@@ -246,3 +258,8 @@ class CatmullRomSpline(Curve):
     __slots__ = ()
     _method = "catmull_rom"
     _default_alpha = 0.5
+
+
+def _rebuild(cls: type, points: np.ndarray, kwargs: dict) -> Curve:
+    """A curve from what it was built with (its __reduce__)."""
+    return cls(points, **kwargs)

@@ -46,7 +46,7 @@ class Stream:
         catch_up: float = 0.5,
         history: int = 16,
     ) -> None:
-        d = _args.as_index(dim, "dim")
+        d = _args.as_index(dim, "dim", 1, 4, "must be 1 to 4")
         m = _args.method_name(method)
         if times is not None and not isinstance(times, (bool, np.bool_)):
             raise TypeError("times: a Stream takes times=True; the times arrive with push(p, time=...)")
@@ -61,7 +61,7 @@ class Stream:
         b = _args.as_number(beta, "beta") if beta is not None else 0.5
         start_kind, start_tangent = _args.end_condition(start, "start", d) if 1 <= d <= 4 else ("extend", None)
         end_kind, end_tangent = _args.end_condition(end, "end", d) if 1 <= d <= 4 else ("extend", None)
-        hist = _args.as_index(history, "history")
+        hist = min(_args.as_index(history, "history", 0, None, "must be at least 4 segments"), 2**64 - 1)  # the core refuses < 4 and too large
         self._s = _CoreStream(
             d,
             dt == np.float32,
@@ -130,7 +130,7 @@ class Stream:
         return p.reshape(shape), v.reshape(shape), a.reshape(shape)
 
     def _eval(self, t: Any, derivative: int, advance: bool) -> np.ndarray:
-        d = _args.as_index(derivative, "derivative")
+        d = _args.as_index(derivative, "derivative", 0, 2, "must be 0, 1 or 2")
         ta = _args.t_array(t)
         return self._s.evaluate(ta.reshape(-1), d, advance).reshape(ta.shape + (self.dim,))
 
@@ -204,6 +204,22 @@ class Stream:
     def domain_begin(self) -> float:
         """The earliest t that can still be evaluated."""
         return self._s.domain_begin
+
+    def copy(self) -> Stream:
+        """An independent copy of the stream, state and options (for a what-if: push to one only)."""
+        c = Stream.__new__(Stream)
+        c._s = self._s.copy()
+        return c
+
+    def __copy__(self) -> Stream:
+        return self.copy()
+
+    def __deepcopy__(self, memo: dict) -> Stream:
+        return self.copy()
+
+    def __reduce__(self) -> tuple:
+        raise TypeError("a Stream cannot be pickled: it is live state; use copy() in this process, or build a "
+                        "new Stream and push the points again")
 
     def __repr__(self) -> str:
         kind = "times" if self.timed else "parameter-driven"

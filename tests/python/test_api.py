@@ -135,3 +135,36 @@ def test_default_alphas():
     # TPS default alpha 1 (eq. 2), CR default alpha 0.5 (the classic Catmull-Rom, eq. 3)
     np.testing.assert_allclose(tp.ThreePointSpline(P).tangents[2], P[2] - P[1])
     np.testing.assert_allclose(tp.CatmullRomSpline(P).tangents[2], 0.5 * (P[3] - P[1]))
+
+
+@pytest.mark.parametrize("make", [
+    lambda P: tp.ThreePointSpline(P, beta=0.5, start=[1.0, -1.0]),
+    lambda P: tp.ThreePointSpline(P.astype(np.float32), alpha=[0.5, 1.0, 1.5, 2.0]),
+    lambda P: tp.CatmullRomSpline(P, times=[0.0, 1.0, 3.0, 4.0, 7.0], start="zero", end=[2.0, 0.5]),
+    lambda P: tp.CatmullRomSpline(P),
+])
+def test_pickle_and_deepcopy_rebuild_the_same_curve(make):
+    import copy
+    import pickle
+
+    P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 1.0], [6.0, 2.0]])
+    c = make(P)
+    assert copy.copy(c) is c  # immutable
+    for d in (pickle.loads(pickle.dumps(c)), copy.deepcopy(c)):
+        assert type(d) is type(c) and d.dtype == c.dtype and repr(d) == repr(c)
+        np.testing.assert_array_equal(d.knots, c.knots)
+        np.testing.assert_array_equal(d.coefficients, c.coefficients)
+        np.testing.assert_array_equal(d.parameter_values, c.parameter_values)
+
+
+def test_a_curve_keeps_its_own_copy_of_the_values():
+    P = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 1.0]])
+    t = np.array([0.0, 1.0, 2.5, 4.0])
+    alpha = np.array([0.5, 1.0, 2.0])
+    c, u = tp.CatmullRomSpline(P, times=t), tp.ThreePointSpline(P, alpha=alpha)
+    before = repr(c), repr(u)
+    t[:] = 9.0
+    alpha[:] = 7.0
+    np.testing.assert_array_equal(c.parameter_values, [0.0, 1.0, 2.5, 4.0])
+    np.testing.assert_array_equal(u.parameter_values, [0.5, 1.0, 2.0])
+    assert (repr(c), repr(u)) == before

@@ -199,4 +199,49 @@ def test_stream_headerless_and_bad_lines():
 
 def test_stream_bad_rate():
     r = run("stream", "--rate", "0", stdin="")
-    assert r.returncode == 2 and "--rate: must be > 0" in r.stderr
+    assert r.returncode == 2 and "--rate: must be a finite number > 0, got 0" in r.stderr
+
+
+@pytest.mark.parametrize(("command", "args", "pattern"), [
+    ("interpolate", ["--precision", "-1"], r"--precision: must be 1 to 40 significant digits, got '-1'"),
+    ("interpolate", ["--precision", "0"], r"--precision: must be 1 to 40 significant digits"),
+    ("stream", ["--precision", "x"], r"--precision: must be 1 to 40 significant digits, got 'x'"),
+    ("stream", ["--rate", "inf"], r"--rate: must be a finite number > 0, got inf"),
+    ("stream", ["--rate", "nan"], r"--rate: must be a finite number > 0, got nan"),
+])
+def test_bad_options_are_named_and_write_nothing(command, args, pattern, tmp_path):
+    import re
+
+    out = tmp_path / "out.csv"
+    cmd = ["interpolate", "-", "-o", str(out)] if command == "interpolate" else ["stream"]
+    r = run(*cmd, *args, stdin="x,y\n0,0\n1,2\n3,3\n")
+    assert r.returncode == 2, r.stderr
+    assert re.search(pattern, r.stderr), r.stderr
+    assert "Traceback" not in r.stderr and r.stdout == "" and not out.exists()
+
+
+def test_a_byte_order_mark_is_not_part_of_the_header(tmp_path):
+    f = tmp_path / "bom.csv"
+    f.write_bytes("\ufeffx,y\n0,0\n1,2\n3,3\n".encode("utf-8"))
+    r = run("interpolate", str(f), "-o", "-", "--columns", "x,y", "--per-segment", "2")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[0] == "t,x,y"
+    s = run("stream", "--columns", "x,y", stdin="\ufeffx,y\n0,0\n1,2\n3,3\n")
+    assert s.returncode == 0, s.stderr
+    assert s.stdout.splitlines()[0] == "t,x,y"
+
+
+def test_input_that_is_not_utf8_is_an_error_not_a_traceback(tmp_path):
+    f = tmp_path / "latin1.csv"
+    f.write_bytes(b"x,y\n0,0\n1,\xe92\n")
+    r = run("interpolate", str(f), "-o", "-")
+    assert r.returncode == 2 and "not UTF-8 text" in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_a_coordinate_named_t_keeps_its_name_and_the_parameter_gets_another():
+    r = run("interpolate", "-", "-o", "-", "--per-segment", "2", stdin="t,y\n0,0\n1,2\n3,3\n")
+    assert r.returncode == 0, r.stderr
+    header, data = read_csv(r.stdout)
+    assert header == ["t_", "t", "y"]
+    # the coordinate column interpolates the input's values at the knots 0, 1, 2 (uniform TPS)
+    np.testing.assert_allclose(data[::2, 1], [0, 1, 3])

@@ -196,8 +196,10 @@ def test_stream_evaluate_errors():
     with pytest.raises(tp.InvalidInput, match=r"evaluate: t\[0\] = 0 precedes the oldest retained segment") as e:
         s.evaluate(0.0)
     assert e.value.status == "out_of_domain"
-    with pytest.raises(tp.InvalidInput, match=r"evaluate: t\[1\] = nan is not finite"):
+    with pytest.raises(tp.InvalidInput, match=r"peek: t\[1\] = nan is not finite"):
         s.peek([7.0, np.nan])
+    with pytest.raises(tp.InvalidInput, match=r"kinematics: t\[0\] = nan is not finite"):
+        s.kinematics(np.nan)
     with pytest.raises(ValueError, match=r"derivative: must be 0, 1 or 2, got -1"):
         s.evaluate(7.0, derivative=-1)
 
@@ -219,3 +221,69 @@ def test_stream_evaluate_errors():
 def test_stream_options(kwargs, exc, pattern):
     with pytest.raises(exc, match=pattern):
         tp.Stream(**kwargs)
+
+
+# ---- limits of integers, floats and parameters ---------------------------------------------
+@pytest.mark.parametrize("per", [2**62, 2**63 - 1])
+def test_a_per_segment_whose_output_cannot_be_addressed_is_refused(per):
+    c = tp.ThreePointSpline(P)
+    limit = (2**63 - 1) // (8 * 2) - 1  # values a ptrdiff_t of bytes can hold, less the end point
+    with pytest.raises(ValueError, match=rf"per_segment: at most {limit // 3} for 3 segments"):
+        c.sample(per)
+    with pytest.raises(ValueError, match=r"per_segment: at most"):
+        c.sample(per, out=np.zeros((1, 2)))
+
+
+def test_integers_beyond_the_cores_types_are_named():
+    c = tp.ThreePointSpline(P)
+    with pytest.raises(ValueError, match=r"per_segment: must be at most 9223372036854775807, got 2\*\*63|got 9223372036854775808"):
+        c.sample(2**63)
+    with pytest.raises(ValueError, match=r"derivative: must be 0, 1 or 2, got 1099511627776"):
+        c.evaluate(1.0, 2**40)
+    with pytest.raises(ValueError, match=r"workers: must be None or an integer from 1 to 256, got 4294967296"):
+        c.sample(2, workers=2**32)
+    with pytest.raises(ValueError, match=r"dim: must be 1 to 4, got 1099511627776"):
+        tp.Stream(2**40)
+    with pytest.raises(ValueError, match=r"history: must be at least 4 segments, got -1"):
+        tp.Stream(2, history=-1)
+    with pytest.raises(tp.InvalidInput, match=r"history is too large"):
+        tp.Stream(2, history=2**70)
+
+
+@pytest.mark.parametrize("outside", ["clamp", "extrapolate"])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_a_non_finite_t_is_refused_under_every_policy(outside, bad):
+    c = tp.CatmullRomSpline(P, beta=0.5)
+    for call in (lambda: c.evaluate([1.0, bad], outside=outside), lambda: c.kinematics([bad], outside=outside),
+                 lambda: c.chord_distance([bad], outside=outside), lambda: c.locate([0.5, bad])):
+        with pytest.raises(tp.InvalidInput, match=r"t: t\[1\] = (nan|inf|-inf) is not finite|t: t\[0\]") as e:
+            call()
+        assert e.value.status == "not_finite"
+
+
+def test_byte_swapped_floats_are_read_as_their_numbers():
+    for dt in (">f8", ">f4"):
+        swapped = tp.CatmullRomSpline(P.astype(dt), times=np.arange(4.0).astype(">f8"))
+        native = tp.CatmullRomSpline(P.astype(np.dtype(dt).newbyteorder("=")), times=np.arange(4.0))
+        np.testing.assert_array_equal(swapped.sample(5), native.sample(5))
+        assert swapped.dtype == native.dtype
+    c = tp.ThreePointSpline(P)
+    with pytest.raises(TypeError, match=r"out: must be a float64 array in native byte order .* got >f8"):
+        c.sample(2, out=np.zeros((7, 2), dtype=">f8"))
+
+
+def test_float32_input_beyond_its_range_is_named_not_called_infinite():
+    with pytest.raises(tp.InvalidInput, match=r"times: 1e\+39 does not fit in float32") as e:
+        tp.ThreePointSpline(P.astype(np.float32), times=[0.0, 1.0, 2.0, 1e39])
+    assert e.value.status == "not_finite"
+    s = tp.Stream(1, times=True, dtype=np.float32)
+    with pytest.raises(tp.InvalidInput, match=r"p: 1e\+39 does not fit in float32"):
+        s.push([1e39], time=0.0)
+    with pytest.raises(tp.InvalidInput, match=r"push: time: 1e\+39 does not fit in float32"):
+        s.push([1.0], time=1e39)
+    assert s.pushed == 0
+    s.push([0.0], time=16777216.0)
+    with pytest.raises(tp.InvalidInput, match=r"time=16777217 must be later than the previous time 16777216 "
+                                             r"\(in float32 both are 16777216; use dtype=float64\)"):
+        s.push([1.0], time=16777217.0)
+    assert s.pushed == 1

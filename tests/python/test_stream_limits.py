@@ -84,3 +84,65 @@ def test_workers_is_checked():
             c.sample(10, workers=bad)
     with pytest.raises(TypeError, match="workers: must be an integer"):
         c.sample(10, workers=1.5)
+
+
+def test_a_rejected_evaluation_leaves_the_clock_where_it_was():
+    s = tp.Stream(2)
+    s.push_many(np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]))
+    s.evaluate(1.2)
+    for call in (lambda: s.evaluate([1.9, np.nan]), lambda: s.kinematics([1.8, np.inf]),
+                 lambda: s.evaluate([1.7, np.nan], derivative=1)):
+        with pytest.raises(tp.InvalidInput, match="is not finite"):
+            call()
+        assert s.clock == 1.2
+    s.retarget([5.0, 5.0], at=1.5)  # still allowed: the clock did not pass 1.5
+    assert s.evaluate([1.6, 1.55]).shape == (2, 2) and s.clock == 1.6  # the latest t, not the last one
+
+
+def test_a_retarget_time_is_the_previous_time_of_the_next_push():
+    s = tp.Stream(2, times=True)
+    s.push([0.0, 0.0], time=0.0)
+    s.push([1.0, 1.0], time=1.0)
+    s.retarget([5.0, 5.0], at=0.5, time=3.0)
+    with pytest.raises(tp.InvalidInput, match=r"time=2 must be later than the previous time 3 "):
+        s.push([2.0, 2.0], time=2.0)
+    s.reset()
+    s.push([0.0, 0.0], time=-4.0)
+    with pytest.raises(tp.InvalidInput, match=r"time=-5 must be later than the previous time -4 "):
+        s.push([2.0, 2.0], time=-5.0)
+
+
+@pytest.mark.parametrize("method", ["tps", "catmull_rom"])
+def test_the_tail_scales_with_the_knots(method):
+    # t -> S t with the points unchanged is the same motion in slower time: positions equal at the
+    # same fraction of the horizon, for every S (tau^2 would overflow at S = 1e200)
+    pts = np.array([[0.0], [1.0], [3.0]])
+    f = np.array([0.0, 0.25, 0.5, 0.75, 0.999, 1.0, 2.0])
+    ref = None
+    for scale in (1.0, 1e100, 1e200, 1e300):
+        s = tp.Stream(1, method=method, time_scale=scale)
+        s.push_many(pts)
+        h = scale  # uniform knots: every segment, and so the horizon, lasts time_scale
+        p = s.peek(s.ready_until + f * h)
+        assert np.all(np.isfinite(p))
+        if ref is None:
+            ref = p
+        np.testing.assert_allclose(p, ref, rtol=1e-14, atol=0)
+
+
+def test_a_copied_stream_is_independent():
+    import copy
+    import pickle
+
+    s = tp.Stream(2, beta=0.5)
+    s.push_many(np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 3.0]]))
+    s.evaluate(0.5)
+    for c in (s.copy(), copy.copy(s), copy.deepcopy(s)):
+        t = np.linspace(0, s.ready_until + 1, 9)
+        np.testing.assert_array_equal(c.peek(t), s.peek(t))
+        assert (c.clock, c.pushed, c.ready_until) == (s.clock, s.pushed, s.ready_until)
+        c.push([4.0, 1.0])
+        c.reset()
+        assert s.pushed == 3 and c.pushed == 0
+    with pytest.raises(TypeError, match="a Stream cannot be pickled"):
+        pickle.dumps(s)
