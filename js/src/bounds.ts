@@ -29,6 +29,15 @@ export function chordDistance(a: Point, b: Point, w: number, scratch: Point): nu
   return w * (1 - w) * norm(scratch, N);
 }
 
+// Distance of F(w) from the chord line (from P_r if the chord is zero; 0 for a skipped segment).
+// C++: chord_distance(segment, w).
+export function segmentChordDistance(s: HermiteSegment, w: number): number {
+  if (s.skipped()) return 0;
+  const d = s.chord(), N = s.dim;
+  return chordDistance(perpendicular(s.startTangentW(), d, new Float64Array(N)),
+    perpendicular(s.endTangentW(), d, new Float64Array(N)), w, new Float64Array(N));
+}
+
 type Cubic = readonly [number, number, number, number];
 
 export function cubic(k: Cubic, w: number): number {

@@ -1,9 +1,9 @@
 // The evaluated curve: knots plus Hermite segments (curve.hpp). Built by a generator (spline.ts),
 // evaluated in Horner form; knows nothing about how its tangents were chosen except for the bounds.
 import {
-  maxChordDeviation as hermiteMaxChordDeviation, threePointChordDeviation, type ChordDeviation,
+  maxChordDeviation as hermiteMaxChordDeviation, segmentChordDistance, threePointChordDeviation, type ChordDeviation,
 } from './bounds.js';
-import { HermiteSegment, makeKinematics, type Kinematics } from './segment.js';
+import { HermiteSegment, kinematicsFits, makeKinematics, type Kinematics } from './segment.js';
 import { InvalidInput, Status } from './status.js';
 import { type TangentRule } from './tangentRules.js';
 import { type Point } from './point.js';
@@ -11,6 +11,12 @@ import { type Point } from './point.js';
 export interface Location {
   segment: number;
   w: number;
+}
+
+// The curve's own Location: a class, so that w stays a double stored in place (see NumberOut).
+class LocationOut implements Location {
+  segment = 0;
+  w = 0;
 }
 
 function validDerivative(derivative: number): boolean {
@@ -25,7 +31,7 @@ export class Curve {
   private readonly loopFree_: Uint8Array;
   readonly rule: TangentRule;
   private readonly last_: number;
-  private readonly loc_: Location = { segment: 0, w: 0 };
+  private readonly loc_: Location = new LocationOut();
   private readonly k_: Float64Array; // sample(): the Horner coefficients of one segment, 4 x dim
   private readonly p_: Float64Array; // sample(): the end point
   private w_ = new Float64Array(0); // sample(): w = i * step, i < wPer_; allocates only when it first sees a larger perSegment
@@ -84,8 +90,16 @@ export class Curve {
     return this.segments[loc.segment]!.kinematicsAt(loc.w, out);
   }
   // Clamped: t is clamped into the domain (a NaN t gives the domain start).
+  clamp(t: number): number {
+    if (!(t > this.domainBegin())) return this.domainBegin();
+    if (t > this.domainEnd()) return this.domainEnd();
+    return t;
+  }
   evaluateClamped(t: number, derivative = 0, out: Point = new Float64Array(this.dim)): Point {
     return this.evaluateUnchecked(this.clamp(t), derivative, out);
+  }
+  kinematicsClamped(t: number, out: Kinematics = makeKinematics(this.dim)): Kinematics {
+    return this.kinematicsUnchecked(this.clamp(t), out);
   }
   // Checked, for the real-time path: no exception, a status.
   tryEvaluate(t: number, derivative: number, out: Point): Status {
@@ -99,6 +113,7 @@ export class Curve {
   tryKinematics(t: number, out: Kinematics): Status {
     if (this.segments.length === 0) return Status.tooFewPoints;
     if (!Number.isFinite(t) || !this.inDomain(t)) return Status.outOfDomain;
+    if (!kinematicsFits(out, this.dim)) return Status.sizeMismatch;
     this.kinematicsUnchecked(t, out);
     return Status.ok;
   }
@@ -154,6 +169,40 @@ export class Curve {
     return buf;
   }
 
+  // The parameters sample() uses, t = t0 + (i / perSegment) h, then the domain end: out must hold
+  // sampleCount(perSegment) values. C++: sample_parameters. No allocation.
+  trySampleParameters(perSegment: number, out: Float64Array): Status {
+    const segs = this.segments;
+    if (segs.length === 0) return Status.tooFewPoints;
+    if (!(Number.isInteger(perSegment) && perSegment > 0)) return Status.badParameter;
+    if (!(out instanceof Float64Array) || out.length < this.sampleCount(perSegment)) return Status.sizeMismatch;
+    const step = 1 / perSegment;
+    let k = 0;
+    for (const s of segs)
+      for (let i = 0; i < perSegment; ++i) out[k++] = s.t0 + i * step * s.h;
+    out[k] = this.domainEnd();
+    return Status.ok;
+  }
+  // The same, throwing; allocates `out` only when it is not given.
+  sampleParameters(perSegment: number, out?: Float64Array): Float64Array {
+    if (this.segments.length === 0) throw new InvalidInput(Status.tooFewPoints, 'threepoint: the curve is empty');
+    if (!(Number.isInteger(perSegment) && perSegment > 0))
+      throw new InvalidInput(Status.badParameter, `threepoint: perSegment must be a positive integer, got ${perSegment}`);
+    const need = this.sampleCount(perSegment);
+    const buf = out ?? new Float64Array(need);
+    const s = this.trySampleParameters(perSegment, buf);
+    if (s !== Status.ok)
+      throw new InvalidInput(s, `threepoint: out must be a Float64Array of at least sampleCount(${perSegment}) = ${need} values, got ${buf.length}`);
+    return buf;
+  }
+
+  // Distance of F(t) from the chord line of the segment t belongs to (docs/math.md sect. 2).
+  // Unchecked like evaluateUnchecked: outside the domain the end segments extrapolate.
+  chordDistanceAt(t: number): number {
+    const loc = this.locate(t, this.loc_);
+    return segmentChordDistance(this.segments[loc.segment]!, loc.w);
+  }
+
   // Per segment, exact (docs/math.md sect. 2): the closed form at w = 1/3 for TPS (eq. 4, 10),
   // the exact maximum for CR. C++: max_chord_deviation(r).
   chordDeviation(r: number): ChordDeviation {
@@ -162,6 +211,8 @@ export class Curve {
   }
   // The maximum chord distance of every segment (the envelope of eq. 4 / eq. 10).
   maxChordDeviation(out: Float64Array = new Float64Array(this.segments.length)): Float64Array {
+    if (!(out instanceof Float64Array) || out.length < this.segments.length)
+      throw new InvalidInput(Status.sizeMismatch, `threepoint: out must be a Float64Array of at least size() = ${this.segments.length} values, got ${(out as { length?: unknown } | null)?.length ?? 'none'}`);
     for (let r = 0; r < this.segments.length; ++r) out[r] = this.chordDeviation(r).distance;
     return out;
   }
@@ -181,12 +232,6 @@ export class Curve {
       this.wPer_ = perSegment;
     }
     return this.w_;
-  }
-
-  private clamp(t: number): number {
-    if (!(t > this.domainBegin())) return this.domainBegin();
-    if (t > this.domainEnd()) return this.domainEnd();
-    return t;
   }
 }
 

@@ -2,23 +2,23 @@
 // the C++ core (include/threepoint/threepoint.hpp).
 export { Status, InvalidInput, toString } from './status.js';
 export {
-  type Point, type PointLike, zero, copy, add, sub, scale, dot, equal, allFinite, maxAbs, norm, DBL_MIN,
+  type Point, type PointLike, zero, copy, add, sub, scale, dot, equal, allFinite, maxAbs, norm, normTo, NumberOut, DBL_MIN,
 } from './point.js';
-export { HermiteSegment, makeKinematics, copyKinematics, type Kinematics } from './segment.js';
+export { HermiteSegment, makeKinematics, copyKinematics, kinematicsFits, type Kinematics } from './segment.js';
 export {
-  EndCondition, chordQuotient, copyQuotient, makeQuotient, threePointTangent, catmullRomTangent, knotTangent,
+  EndCondition, chordQuotient, copyQuotient, makeQuotient, makeQuotientOf, threePointTangent, catmullRomTangent, knotTangent,
   uniformScale, tangentRuleName, type TangentRule, type EndKind, type EndConditionLike, type ChordQuotient,
 } from './tangentRules.js';
-export { powerInterval, timeInterval, type KnotRule, type Interval } from './knotRules.js';
+export { powerInterval, powerIntervalOf, PowerInterval, timeInterval, type KnotRule, type Interval } from './knotRules.js';
 export {
-  maxChordDeviation, threePointChordDeviation, perpendicular, chordDistance, type ChordDeviation,
+  maxChordDeviation, threePointChordDeviation, perpendicular, chordDistance, segmentChordDistance, type ChordDeviation,
 } from './bounds.js';
 export { Curve, type Location } from './curve.js';
 export {
   Spline, Parameterization, ThreePointSpline, CatmullRomSpline, buildParts,
   type PointsInput, type SplineOptions, type CurveParts,
 } from './spline.js';
-export { Stream, type StreamOptions, type StreamSettings } from './stream.js';
+export { Stream, type StreamOptions, type StreamSettings, type EndConditionSettings } from './stream.js';
 export { version } from './version.js';
 export {
   hermitePoint, threePointAt, threePointRecursiveAt, catmullRomAt, catmullRomRecursiveAt,

@@ -1,5 +1,5 @@
 // Knot rules: the parameter length h_j of each segment (knot_rules.hpp; docs/math.md, "Knot rules").
-import { norm, type PointLike } from './point.js';
+import { NumberOut, normTo, type PointLike } from './point.js';
 import { Status } from './status.js';
 
 export type KnotRule =
@@ -18,19 +18,34 @@ export interface Interval {
 const MIN_NORMAL = 2.2250738585072014e-308; // Number.MIN_VALUE is the subnormal minimum
 
 export function powerInterval(d: PointLike, dim: number, beta: number, out: Interval): Status {
-  const len = norm(d, dim);
+  power.beta = beta;
+  const s = powerIntervalOf(d, dim, power);
+  out.h = power.h;
+  return s;
+}
+
+// powerInterval with beta read from, and h written to, `iv`: no double crosses the call, so that
+// it allocates nothing whether or not it is inlined (the stream's form). A class for the reason
+// NumberOut is one.
+export class PowerInterval implements Interval {
+  h = 0;
+  beta = 0;
+}
+const power = new PowerInterval(), len = new NumberOut();
+export function powerIntervalOf(d: PointLike, dim: number, iv: PowerInterval): Status {
+  const l = normTo(d, dim, len).value, beta = iv.beta;
   if (beta === 0) {
-    out.h = 1; // beta = 0: the uniform parameterisation (paper sect. 3)
+    iv.h = 1; // beta = 0: the uniform parameterisation (paper sect. 3)
   } else if (beta === 1) {
-    out.h = len;
+    iv.h = l;
   } else if (beta === 0.5) {
-    out.h = Math.sqrt(len);
+    iv.h = Math.sqrt(l);
   } else {
-    out.h = Math.pow(len, beta);
+    iv.h = Math.pow(l, beta);
   }
-  if (!Number.isFinite(out.h)) return Status.badParameter;
+  if (!Number.isFinite(iv.h)) return Status.badParameter;
   // a positive length whose interval is zero or subnormal: 1/h would overflow
-  if (len > 0 && !(out.h >= MIN_NORMAL)) return Status.badParameter;
+  if (l > 0 && !(iv.h >= MIN_NORMAL)) return Status.badParameter;
   return Status.ok;
 }
 

@@ -8,6 +8,7 @@
 // Every function writes into `out` and, after the first call for a dimension, allocates nothing.
 import { powerInterval, type Interval } from './knotRules.js';
 import { DBL_MIN, dot, type Point, type PointLike } from './point.js';
+import { InvalidInput, Status } from './status.js';
 
 // sqrt(DBL_MIN): squared chords within [SQUARE_BAND, 1 / SQUARE_BAND] have a normal quotient
 const SQUARE_BAND = 2 ** -511;
@@ -62,9 +63,18 @@ function knotLength(d: PointLike, dim: number, beta: number, iv: Interval): numb
   return Math.pow(dd, beta / 2);
 }
 
-function dimOf(out: Point, p0: PointLike): number {
-  if (out.length !== p0.length) throw new RangeError(`threepoint: out must have ${p0.length} coordinates, got ${out.length}`);
-  return out.length;
+// The dimension, p0's: every other point and `out` must have as many coordinates (InvalidInput,
+// size_mismatch, naming the argument). Fixed arguments, no rest array: the check allocates nothing.
+function dimOf(out: Point, p0: PointLike, pm: PointLike, p1: PointLike, p2?: PointLike): number {
+  const N = p0.length;
+  if (pm.length !== N) mismatch('pm', N, pm.length);
+  if (p1.length !== N) mismatch('p1', N, p1.length);
+  if (p2 !== undefined && p2.length !== N) mismatch('p2', N, p2.length);
+  if (out.length !== N) mismatch('out', N, out.length);
+  return N;
+}
+function mismatch(name: string, n: number, got: number): never {
+  throw new InvalidInput(Status.sizeMismatch, `threepoint: ${name} must have ${n} coordinates (as p0), got ${got}`);
 }
 
 // Uniform TPS, eq. (2): alpha u (u-1)^2 D_{r,r-1} + alpha u^2 (u-1) D_{r+1,r} + u^2 (3-2u) D_{r+1,r} + P_r.
@@ -72,7 +82,7 @@ export function threePointAt(pm: PointLike, p0: PointLike, p1: PointLike, u: num
   out: Point = new Float64Array(p0.length)): Point {
   // Written as eq. (2) groups it: alpha a(u) D_{r,r-1} + b(u) D_{r+1,r} (ERRATA A6), two difference
   // vectors where CR needs three; "the same difference vector in the second and the third term".
-  const N = dimOf(out, p0);
+  const N = dimOf(out, p0, pm, p1);
   const omu = 1 - u;
   const a = alpha * u * omu * omu, b = u * u * ((alpha - 2) * u + (3 - alpha));
   for (let i = 0; i < N; ++i) out[i] = p0[i]! + a * (p0[i]! - pm[i]!) + b * (p1[i]! - p0[i]!);
@@ -83,7 +93,7 @@ export function threePointAt(pm: PointLike, p0: PointLike, p1: PointLike, u: num
 // scaled to the segment, s_r / s_{r-1} D_{r,r-1}; w = v / s_r in [0, 1].
 export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, w: number, beta: number,
   out: Point = new Float64Array(p0.length)): Point {
-  const N = dimOf(out, p0), s = scratch(N);
+  const N = dimOf(out, p0, pm, p1), s = scratch(N);
   for (let i = 0; i < N; ++i) {
     s.d0[i] = p0[i]! - pm[i]!;
     s.d[i] = p1[i]! - p0[i]!;
@@ -111,7 +121,7 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
 // Uniform CR, eq. (3): alpha u (u-1)^2 D_{r+1,r-1} + alpha u^2 (u-1) D_{r+2,r} + u^2 (3-2u) D_{r+1,r} + P_r.
 export function catmullRomAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, u: number, alpha: number,
   out: Point = new Float64Array(p0.length)): Point {
-  const N = dimOf(out, p0), s = scratch(N);
+  const N = dimOf(out, p0, pm, p1, p2), s = scratch(N);
   for (let i = 0; i < N; ++i) {
     s.d[i] = p1[i]! - p0[i]!;
     s.a[i] = alpha * (p1[i]! - pm[i]!);
@@ -161,7 +171,7 @@ function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: num
 // scaled to the segment; w = v / s_r in [0, 1].
 export function catmullRomRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLike, p2: PointLike, w: number,
   beta: number, out: Point = new Float64Array(p0.length)): Point {
-  const N = dimOf(out, p0), s = scratch(N);
+  const N = dimOf(out, p0, pm, p1, p2), s = scratch(N);
   for (let i = 0; i < N; ++i) {
     s.d0[i] = p0[i]! - pm[i]!;
     s.d[i] = p1[i]! - p0[i]!;

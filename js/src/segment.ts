@@ -13,6 +13,12 @@ export function makeKinematics(dim: number): Kinematics {
   return { position: new Float64Array(dim), velocity: new Float64Array(dim), acceleration: new Float64Array(dim) };
 }
 
+// Whether position, velocity and acceleration each hold at least dim values (the out-parameter of
+// the kinematics calls; C++ types make this check unnecessary).
+export function kinematicsFits(k: Kinematics, dim: number): boolean {
+  return k.position.length >= dim && k.velocity.length >= dim && k.acceleration.length >= dim;
+}
+
 export function copyKinematics(from: Kinematics, to: Kinematics): Kinematics {
   to.position.set(from.position);
   to.velocity.set(from.velocity);
@@ -48,9 +54,14 @@ export class HermiteSegment {
 
   // make() in place (the stream's ring reuses its segments). The arguments must not alias `c`, `d`.
   set(t0: number, h: number, p0: PointLike, p1: PointLike, m0: PointLike, m1: PointLike): this {
-    const N = this.dim, c = this.c, d = this.d;
     this.t0 = t0;
     this.h = h;
+    return this.setHermite(p0, p1, m0, m1);
+  }
+  // set() on the t0 and h the caller has already stored in the segment, so that no double crosses
+  // the call (the stream's form; V8 boxes a double passed to a call it does not inline).
+  setHermite(p0: PointLike, p1: PointLike, m0: PointLike, m1: PointLike): this {
+    const N = this.dim, c = this.c, d = this.d, h = this.h;
     for (let i = 0; i < N; ++i) d[i] = p1[i]! - p0[i]!;
     c.fill(0);
     const inv = 1 / h;

@@ -2,7 +2,7 @@
 // (spline.hpp).
 import { Curve } from './curve.js';
 import { powerInterval, type Interval, type KnotRule } from './knotRules.js';
-import { allFinite, sub, type PointLike } from './point.js';
+import { allFinite, DBL_MIN, sub, type PointLike } from './point.js';
 import { HermiteSegment } from './segment.js';
 import { InvalidInput, Status } from './status.js';
 import {
@@ -82,14 +82,17 @@ function flatten(points: PointsInput): { data: Float64Array; n: number; dim: num
   const rows = points as ArrayLike<ArrayLike<number>>;
   const n = rows.length;
   if (n < 2) fail(Status.tooFewPoints, `points: need at least 2 control points, got ${n}`);
-  const dim = rows[0]?.length;
+  const first = rows[0] as unknown;
+  const dim = first !== null && typeof first === 'object' ? (first as ArrayLike<number>).length : undefined;
   if (!(typeof dim === 'number' && dim >= 1)) fail(Status.sizeMismatch, 'points: P[0] must be an array of at least 1 coordinate');
   const data = new Float64Array(n * dim);
   for (let i = 0; i < n; ++i) {
-    const row = rows[i];
-    if (row === null || row === undefined || row.length !== dim)
-      fail(Status.sizeMismatch, `points: P[${i}] has ${row?.length ?? 0} coordinates, P[0] has ${dim}`);
-    for (let k = 0; k < dim; ++k) data[i * dim + k] = Number(row[k]);
+    const row = rows[i] as unknown;
+    if (row === null || typeof row !== 'object' || typeof (row as ArrayLike<number>).length !== 'number')
+      fail(Status.sizeMismatch, `points: P[${i}] is not an array of numbers (got ${row === null ? 'null' : typeof row})`);
+    if ((row as ArrayLike<number>).length !== dim)
+      fail(Status.sizeMismatch, `points: P[${i}] has ${(row as ArrayLike<number>).length} coordinates, P[0] has ${dim}`);
+    for (let k = 0; k < dim; ++k) data[i * dim + k] = Number((row as ArrayLike<number>)[k]);
   }
   return { data, n, dim };
 }
@@ -197,7 +200,13 @@ export function buildParts(g: Spline): CurveParts {
   let prevLive = m; // none yet
   for (let j = 0; j < m; ++j) {
     const s = HermiteSegment.make(knots[j]!, h[j]!, pt(j), pt(j + 1), tangent[j]!, tangent[j + 1]!, N);
-    if (!allFinite(s.c, 4 * N)) fail(Status.badParameter, `segment ${j} overflows; scale the points`);
+    // coefficients, velocity and acceleration must stay finite (c / h, c / h^2): spline.hpp build()
+    for (let k = 0; k < 4 * N; ++k) {
+      const c = 6 * s.c[k]!;
+      if (!Number.isFinite(c) || !Number.isFinite((c * s.invH) * s.invH))
+        fail(Status.badParameter, `segment ${j} overflows (its coefficients or derivatives); scale the ` +
+          (pr === 'times' ? 'points or the times' : 'points'));
+    }
     segs.push(s);
     loopFree[j] = guaranteesNoLoop(j, h, prevLive, nextLive[j + 1]!, rule, pr, value, start, end) ? 1 : 0;
     if (h[j]! > 0) prevLive = j;
@@ -254,8 +263,12 @@ function validate(pr: KnotRule, values: Float64Array, perSegment: boolean, P: Fl
       fail(Status.notIncreasing, `times: must increase strictly, but times[${i}] <= times[${i - 1}]`);
   }
   if (pr === 'times')
-    for (let i = 0; i + 1 < nv; ++i)
-      if (!Number.isFinite(values[i + 1]! - values[i]!)) fail(Status.badParameter, `times: the interval after times[${i}] overflows`);
+    for (let i = 0; i + 1 < nv; ++i) {
+      const dt = values[i + 1]! - values[i]!; // h_i, ERRATA D
+      if (!Number.isFinite(dt)) fail(Status.badParameter, `times: the interval after times[${i}] overflows`);
+      // 1/h must be finite: a subnormal interval would be a skipped segment that jumps
+      if (!(dt >= DBL_MIN)) fail(Status.badParameter, `times: the interval after times[${i}] is subnormal (too small to divide by)`);
+    }
   checkTangent(startIn, start, 'start', N);
   checkTangent(endIn, end, 'end', N);
 }

@@ -2,13 +2,13 @@
 // next point during an ongoing interpolation (paper sect. 4). Fixed-size state; after
 // construction nothing allocates, the status-returning calls throw nothing, and every call takes
 // bounded time. Policy: docs/streaming.md.
-import { powerInterval, type Interval, type KnotRule } from './knotRules.js';
-import { allFinite, copy, norm, sub, type Point, type PointLike } from './point.js';
+import { PowerInterval, powerIntervalOf, type KnotRule } from './knotRules.js';
+import { NumberOut, allFinite, copy, normTo, sub, type Point, type PointLike } from './point.js';
 import { HermiteSegment, makeKinematics, type Kinematics } from './segment.js';
 import { InvalidInput, Status } from './status.js';
 import {
-  catmullRomTangent, chordQuotient, copyQuotient, knotTangent, makeQuotient, threePointTangent, uniformScale,
-  type ChordQuotient, type EndCondition, type EndConditionLike, type TangentRule,
+  chordQuotient, copyQuotient, makeQuotientOf, uniformScale,
+  type ChordQuotient, type EndCondition, type EndConditionLike, type EndKind, type TangentRule,
 } from './tangentRules.js';
 
 export interface StreamOptions {
@@ -26,6 +26,8 @@ export interface StreamOptions {
   history?: number; // segments kept; a push that would drop one the clock has not passed is refused; default 16
 }
 
+// The validated options as settings() reports them: frozen, end tangents as frozen arrays (a copy:
+// changing it cannot reach the stream, whose options were validated once).
 export interface StreamSettings {
   readonly dim: number;
   readonly rule: TangentRule;
@@ -33,19 +35,42 @@ export interface StreamSettings {
   readonly alpha: number | undefined; // undefined: 1 for TPS, 0.5 for CR (C++: an empty std::optional)
   readonly beta: number;
   readonly timeScale: number;
-  readonly start: Readonly<EndCondition>;
-  readonly end: Readonly<EndCondition>;
+  readonly start: EndConditionSettings;
+  readonly end: EndConditionSettings;
   readonly horizon: number;
   readonly retargetBeta0: number;
   readonly catchUp: number;
   readonly history: number;
+}
+export interface EndConditionSettings {
+  readonly kind: EndKind;
+  readonly tangent: readonly number[];
+}
+
+// The options the stream works with (C++: stream_options, validated).
+interface Settings extends Omit<StreamSettings, 'start' | 'end'> {
+  readonly start: EndCondition;
+  readonly end: EndCondition;
+}
+
+function frozen(o: Settings): StreamSettings {
+  const end = (e: EndCondition): EndConditionSettings => Object.freeze({ kind: e.kind, tangent: Object.freeze(Array.from(e.tangent)) });
+  return Object.freeze({ ...o, start: end(o.start), end: end(o.end) });
+}
+
+// interval()'s arguments and result: the knot and the data time the segment starts from, the data
+// time of its end point; beta (power knots) is the stream's. Out: h. A class (see NumberOut).
+class IntervalArgs extends PowerInterval {
+  kFrom = 0;
+  dataFrom = 0;
+  time = 0;
 }
 
 function bad(what: string): never {
   throw new InvalidInput(Status.badParameter, 'threepoint stream: ' + what);
 }
 
-function settingsOf(o: StreamOptions): StreamSettings {
+function settingsOf(o: StreamOptions): Settings {
   const dim = o.dim ?? 2;
   if (!(Number.isInteger(dim) && dim >= 1)) throw new InvalidInput(Status.sizeMismatch, `threepoint stream: dim must be a positive integer, got ${dim}`);
   const rule = o.rule ?? 'threePoint';
@@ -95,17 +120,10 @@ function wellFormed(s: HermiteSegment): boolean {
   const x = 16 * big, v = x * ih;
   return Number.isFinite(x) && Number.isFinite(v) && Number.isFinite(v * ih);
 }
-// The tail from an anchor with tangent m over horizon H stays finite (position, acceleration)
-// (C++: the static member tail_ok).
-function tailOk(m: PointLike, H: number, N: number): boolean {
-  const invH = 1 / H; // the acceleration is (-1/H) m, as tailAfter computes it
-  for (let i = 0; i < N; ++i)
-    if (!Number.isFinite(m[i]! * H) || !Number.isFinite(m[i]! * invH)) return false;
-  return true;
-}
 
 export class Stream {
-  private readonly opt_: StreamSettings;
+  private readonly opt_: Settings;
+  private readonly settings_: StreamSettings;
   private readonly N: number;
   private readonly ring_: HermiteSegment[] = [];
   private head_ = 0;
@@ -138,7 +156,22 @@ export class Stream {
   private readonly q_: ChordQuotient;
   private readonly qpl_: ChordQuotient;
   private readonly absent_: ChordQuotient;
-  private readonly iv_: Interval = { h: 0 };
+  // The doubles the private methods hand each other travel in these fields and in iv_, never as
+  // arguments or return values: V8 boxes a double (allocates a heap number) that is passed to or
+  // returned from a call it does not inline, and push, retarget and finish are too large for it to
+  // inline all their calls. The public calls store their double arguments here first: passed on,
+  // even unchanged, V8 may box them again once it has unboxed them for a comparison.
+  private readonly scale_: number; // the tangent scale c: alpha (TPS), 2 alpha (CR) for uniform knots, else 1
+  private time_ = 0; // the data time of the point being pushed, or retargeted to
+  private tau_ = 0; // tailAfter(): how far past the anchor
+  private upTo_ = 0; // tailPieces(), commitTail(): the knot the tail is recorded up to
+  private hz_ = 0; // horizonNow(): the horizon of the tail
+  private hc_ = 0; // tailOk(): the horizon the tail is checked over
+  private tf_ = 0; // find(): the parameter
+  private tq_ = 0; // peekAt(), sampleAt(): the parameter t
+  private at_ = 0; // retargetImpl(): the parameter at
+  private readonly iv_ = new IntervalArgs();
+  private readonly len_ = new NumberOut();
   private readonly k_: Kinematics; // sample / evaluate
   private readonly kt_: Kinematics; // the tail at the clock (pendingChord)
   private readonly kf_: Kinematics; // resumeState: where the curve goes on from
@@ -155,7 +188,11 @@ export class Stream {
   constructor(options: StreamOptions = {}) {
     const o = settingsOf(options);
     this.opt_ = o;
+    this.settings_ = frozen(o);
     const N = (this.N = o.dim);
+    const alpha = o.alpha !== undefined ? o.alpha : o.rule === 'threePoint' ? 1 : 0.5;
+    this.scale_ = o.knots === 'uniform' ? uniformScale(o.rule, alpha) : 1;
+    this.iv_.beta = o.beta;
     const v = (): Float64Array => new Float64Array(N);
     this.pa_ = v(); this.ma_ = v(); this.pp_ = v(); this.in_ = v(); this.d_ = v(); this.di_ = v();
     this.m0_ = v(); this.m1_ = v(); this.mr_ = v();
@@ -163,7 +200,9 @@ export class Stream {
     this.k_ = makeKinematics(N); this.kt_ = makeKinematics(N); this.kf_ = makeKinematics(N); this.kr_ = makeKinematics(N);
     this.k0_ = makeKinematics(N); this.ta_ = makeKinematics(N); this.tb_ = makeKinematics(N); this.tc_ = makeKinematics(N);
     this.seg_ = new HermiteSegment(N); this.cut_ = new HermiteSegment(N); this.tseg_ = new HermiteSegment(N);
-    if (o.start.kind === 'tangent' && !tailOk(o.start.tangent, this.horizon(), N))
+    this.horizonNow();
+    this.hc_ = this.hz_;
+    if (o.start.kind === 'tangent' && !this.tailOk(o.start.tangent))
       bad('start tangent too large for the horizon (its extrapolation overflows)');
     // storage rounded up to a power of two, so that a ring index is a mask, not a division
     let storage = 1;
@@ -172,7 +211,7 @@ export class Stream {
     this.mask_ = storage - 1;
   }
 
-  settings(): StreamSettings { return this.opt_; }
+  settings(): StreamSettings { return this.settings_; }
   timed(): boolean { return this.opt_.knots === 'times'; }
   get dim(): number { return this.N; }
 
@@ -183,12 +222,14 @@ export class Stream {
     if (p.length !== this.N) return Status.sizeMismatch;
     if (time === undefined) {
       if (this.timed()) return Status.badParameter; // a timed stream needs push(p, time)
-      return this.pushImpl(copy(p, this.in_), 0);
+      this.time_ = 0;
+      return this.pushImpl(this.takePoint(p));
     }
     if (!this.timed()) return Status.badParameter; // only a timed stream takes times
     if (!Number.isFinite(time)) return Status.notFinite;
     if (this.countPoints_ > 0 && !(time > this.lastDataTime_)) return Status.notIncreasing;
-    return this.pushImpl(copy(p, this.in_), time);
+    this.time_ = time;
+    return this.pushImpl(this.takePoint(p));
   }
   // The same, throwing InvalidInput that names the argument.
   pushOrThrow(p: PointLike, time?: number): void {
@@ -206,13 +247,13 @@ export class Stream {
     if (s !== Status.ok) return s;
     const seg = this.seg_, mp = this.m1_;
     if (qp.present) {
-      const o = this.opt_;
-      knotTangent(o.rule, qp, this.absent_, this.scale(), o.start, o.end, mp);
-      const c = this.candidate(late, qp.h, this.pp_, mp, seg);
+      this.knotTangent(qp, this.absent_, mp);
+      const c = this.candidate(late, qp, this.pp_, mp, seg);
       if (c !== Status.ok) return c;
     }
-    if (!this.roomFor((late ? this.tailPieces(this.clock_) : 0) + (qp.present ? 1 : 0), this.count_)) return Status.historyFull;
-    if (late) this.commitTail(this.clock_);
+    this.upTo_ = this.clock_;
+    if (!this.roomFor((late ? this.tailPieces() : 0) + (qp.present ? 1 : 0), this.count_)) return Status.historyFull;
+    if (late) this.commitTail();
     copyQuotient(qp, this.qp_);
     this.hasPending_ = false;
     if (qp.present) this.finalizePending(seg, mp);
@@ -222,32 +263,47 @@ export class Stream {
   // ---- sampling --------------------------------------------------------------------------
   // Position, velocity and acceleration at t (velocity per unit of t). Advances the clock to t
   // if t is later; the clock decides where a late point rejoins (docs/streaming.md).
+  // The public calls store t in tq_ (a non-number as NaN, so that the field stays a double) and
+  // pass it on in no argument (see scale_).
   sample(t: number, out: Kinematics): Status {
-    const s = this.peek(t, out);
+    this.tq_ = typeof t === 'number' ? t : NaN;
+    return this.sampleAt(out);
+  }
+  evaluate(t: number, derivative: number, out: Point): Status {
+    if (derivative !== 0 && derivative !== 1 && derivative !== 2) return Status.badParameter;
+    if (out.length < this.N) return Status.sizeMismatch;
+    const k = this.k_;
+    this.tq_ = typeof t === 'number' ? t : NaN;
+    const s = this.sampleAt(k);
+    if (s !== Status.ok) return s;
+    out.set(derivative === 0 ? k.position : derivative === 1 ? k.velocity : k.acceleration);
+    return Status.ok;
+  }
+  // The same without moving the clock.
+  peek(t: number, out: Kinematics): Status {
+    this.tq_ = typeof t === 'number' ? t : NaN;
+    return this.peekAt(out);
+  }
+  // sample(tq_, out)
+  private sampleAt(out: Kinematics): Status {
+    const s = this.peekAt(out), t = this.tq_;
     if (s === Status.ok && (!this.hasClock_ || t > this.clock_)) {
       this.clock_ = t;
       this.hasClock_ = true;
     }
     return s;
   }
-  evaluate(t: number, derivative: number, out: Point): Status {
-    if (derivative !== 0 && derivative !== 1 && derivative !== 2) return Status.badParameter;
-    if (out.length < this.N) return Status.sizeMismatch;
-    const k = this.k_;
-    const s = this.sample(t, k);
-    if (s !== Status.ok) return s;
-    out.set(derivative === 0 ? k.position : derivative === 1 ? k.velocity : k.acceleration);
-    return Status.ok;
-  }
-  // The same without moving the clock. The segment and tail formulas are written out here (as
-  // HermiteSegment.kinematicsAt and tailAt) so that the hot path passes no double to a call that
+  // peek(tq_, out). The segment and tail formulas are written out here (as
+  // HermiteSegment.kinematicsAt and tailAfter) so that the hot path passes no double to a call that
   // might not be inlined: such a double would be boxed, an allocation.
-  peek(t: number, out: Kinematics): Status {
+  private peekAt(out: Kinematics): Status {
+    const t = this.tq_;
+    const N = this.N, P = out.position, V = out.velocity, A = out.acceleration;
+    if (P.length < N || V.length < N || A.length < N) return Status.sizeMismatch; // kinematicsFits(out, N)
     if (this.countPoints_ === 0) return Status.notReady;
     if (!Number.isFinite(t)) return Status.notFinite;
     const count = this.count_, ring = this.ring_, mask = this.mask_, head = this.head_;
     if (t < (count > 0 ? ring[head]!.t0 : this.ka_)) return Status.outOfDomain; // domainBegin()
-    const N = this.N, P = out.position, V = out.velocity, A = out.acceleration;
     if (t > this.ka_ || count === 0) { // tailAt(t)
       const o = this.opt_;
       const H = o.horizon > 0 ? o.horizon : this.lastH_ > 0 ? this.lastH_ : this.hasPending_ ? this.qp_.h : o.timeScale;
@@ -255,7 +311,7 @@ export class Stream {
       let tau = t - this.ka_;
       if (tau < 0) tau = 0;
       if (tau < H) {
-        const f = tau - tau * tau / (2 * H), v = 1 - tau / H, a = -1 / H;
+        const r = tau / H, f = tau * (1 - 0.5 * r), v = 1 - r, a = -1 / H; // stream.hpp: no tau^2, no 2H
         for (let i = 0; i < N; ++i) {
           const m = known ? ma[i]! : 0;
           P[i] = pa[i]! + f * m;
@@ -293,6 +349,14 @@ export class Stream {
     return Status.ok;
   }
 
+  // The caller's point into in_ (its length checked). TypedArray.prototype.set, not copy(): a
+  // builtin keeps no type feedback, while copy() is shared with every other caller, and once it has
+  // seen five kinds of array its element load is generic, which boxes each Float64Array element.
+  private takePoint(p: PointLike): Point {
+    this.in_.set(p);
+    return this.in_;
+  }
+
   // ---- retarget (paper sect. 4) -------------------------------------------------------------
   // Stop the current segment at `at` and continue from the position and velocity there toward
   // p (eq. 12 for TPS, eq. 13 for CR, both the Hermite with start tangent P', ERRATA B8). `at`
@@ -301,14 +365,17 @@ export class Stream {
   // parameter-driven streams, retarget(p, at, time) for timestamped ones.
   retarget(p: PointLike, at: number, time?: number): Status {
     if (p.length !== this.N) return Status.sizeMismatch;
+    this.at_ = typeof at === 'number' ? at : NaN; // (see sample)
     if (time === undefined) {
       if (this.timed()) return Status.badParameter;
-      return this.retargetImpl(copy(p, this.in_), at, 0);
+      this.time_ = 0;
+      return this.retargetImpl(this.takePoint(p));
     }
     if (!this.timed()) return Status.badParameter;
     if (!Number.isFinite(time)) return Status.notFinite;
     if (Number.isFinite(at) && !(time > at)) return Status.notIncreasing;
-    return this.retargetImpl(copy(p, this.in_), at, time);
+    this.time_ = time;
+    return this.retargetImpl(this.takePoint(p));
   }
   retargetOrThrow(p: PointLike, at: number, time?: number): void {
     const s = this.retarget(p, at, time);
@@ -366,14 +433,17 @@ export class Stream {
     if (count === 0) return true; // only new tail pieces (behind the clock) would go
     if (!this.hasClock_) return false;
     const drop = count + k - cap;
-    return this.ringAt((drop < count ? drop : count) - 1).t1() <= this.clock_;
+    const s = this.ringAt((drop < count ? drop : count) - 1);
+    return s.t0 + s.h <= this.clock_; // s.t1()
   }
-  private horizonAfter(h: number): number {
-    return this.opt_.horizon > 0 ? this.opt_.horizon : h;
+  // The horizon of the tail after a segment of length q.h, into hc_ for tailOk (C++: horizon_after).
+  private horizonAfter(q: ChordQuotient): void {
+    this.hc_ = this.opt_.horizon > 0 ? this.opt_.horizon : q.h;
   }
 
-  // Newest retained segment containing t (right-continuous, skipped segments passed over).
-  private find(t: number): number {
+  // Newest retained segment containing t = tf_ (right-continuous, skipped segments passed over).
+  private find(): number {
+    const t = this.tf_;
     let i = this.count_;
     while (i-- > 0) {
       const s = this.ringAt(i);
@@ -384,19 +454,20 @@ export class Stream {
 
   // ---- the state past readyUntil(): extrapolate along the end tangent, then hold -----------
   // p = P_a + m (tau - tau^2 / 2H) for tau < H, velocity m (1 - tau/H): C1 into a stop at P_a + m H / 2.
-  private horizon(): number {
-    if (this.opt_.horizon > 0) return this.opt_.horizon;
-    if (this.lastH_ > 0) return this.lastH_;
-    return this.hasPending_ ? this.qp_.h : this.opt_.timeScale; // CR before its first final segment: the pending chord
+  // The horizon H, into hz_ (C++: horizon()).
+  private horizonNow(): void {
+    const o = this.opt_;
+    // CR before its first final segment: the pending chord
+    this.hz_ = o.horizon > 0 ? o.horizon : this.lastH_ > 0 ? this.lastH_ : this.hasPending_ ? this.qp_.h : o.timeScale;
   }
-  private tailAt(t: number, k: Kinematics): Kinematics {
-    return this.tailAfter(t - this.ka_, k);
-  }
-  private tailAfter(tau: number, k: Kinematics): Kinematics {
-    const N = this.N, H = this.horizon(), known = this.maKnown_, pa = this.pa_, ma = this.ma_;
+  // The tail at tau = tau_ past the anchor, into k (C++: tail_after; tail_at(t) is tau_ = t - k_a).
+  private tailAfter(k: Kinematics): Kinematics {
+    this.horizonNow();
+    const N = this.N, H = this.hz_, known = this.maKnown_, pa = this.pa_, ma = this.ma_;
+    let tau = this.tau_;
     if (tau < 0) tau = 0;
     if (tau < H) {
-      const s = tau - tau * tau / (2 * H), v = 1 - tau / H, a = -1 / H;
+      const r = tau / H, s = tau * (1 - 0.5 * r), v = 1 - r, a = -1 / H; // stream.hpp: no tau^2, no 2H
       for (let i = 0; i < N; ++i) {
         const m = known ? ma[i]! : 0;
         k.position[i] = pa[i]! + s * m;
@@ -418,57 +489,111 @@ export class Stream {
   // late point rejoins and by retarget inside the tail). A Hermite piece reproduces the quadratic.
   // The pieces get their lengths from tau, not from differences of knots, so that the chain stays
   // continuous even where k_a + H rounds to k_a (knots far larger than the horizon).
-  private commitTail(t: number): void {
-    const H = this.horizon(), tau = t - this.ka_;
+  // t = upTo_.
+  private commitTail(): void {
+    this.horizonNow();
+    const t = this.upTo_, H = this.hz_, tau = t - this.ka_;
     const tauEnd = tau < H ? tau : H;
-    const a = this.tailAfter(0, this.ta_), b = this.tailAfter(tauEnd, this.tb_), c = this.tailAfter(tau, this.tc_);
+    this.tau_ = 0;
+    const a = this.tailAfter(this.ta_);
+    this.tau_ = tauEnd;
+    const b = this.tailAfter(this.tb_);
+    this.tau_ = tau;
+    const c = this.tailAfter(this.tc_);
     const piece = this.tseg_;
-    if (tauEnd > 0) this.append(piece.set(this.ka_, tauEnd, a.position, b.position, a.velocity, b.velocity));
-    if (tau > tauEnd) this.append(piece.set(this.ka_ + tauEnd, tau - tauEnd, b.position, c.position, b.velocity, c.velocity));
+    if (tauEnd > 0) {
+      piece.t0 = this.ka_;
+      piece.h = tauEnd;
+      this.append(piece.setHermite(a.position, b.position, a.velocity, b.velocity));
+    }
+    if (tau > tauEnd) {
+      piece.t0 = this.ka_ + tauEnd;
+      piece.h = tau - tauEnd;
+      this.append(piece.setHermite(b.position, c.position, b.velocity, c.velocity));
+    }
     this.ka_ = t;
     this.pa_.set(c.position);
     this.ma_.set(c.velocity);
     this.maKnown_ = true;
   }
 
-  private tailPieces(t: number): number {
-    const H = this.horizon(), tau = t - this.ka_;
+  // The number of pieces commitTail() would append (t = upTo_).
+  private tailPieces(): number {
+    this.horizonNow();
+    const H = this.hz_, tau = this.upTo_ - this.ka_;
     const tauEnd = tau < H ? tau : H;
     return (tauEnd > 0 ? 1 : 0) + (tau > tauEnd ? 1 : 0);
   }
 
   // ---- knots --------------------------------------------------------------------------------
-  // Parameter length of the segment from `from` (at knot kFrom) to p, whose data time is `time`.
-  private interval(from: Point, kFrom: number, dataFrom: number, p: Point, time: number, iv: Interval): Status {
+  // Parameter length of the segment from `from` (at knot iv.kFrom, data time iv.dataFrom) to p,
+  // whose data time is iv.time, into iv.h.
+  private interval(from: Point, p: Point, iv: IntervalArgs): Status {
     const o = this.opt_;
     if (o.knots === 'uniform') {
       iv.h = o.timeScale; // sect. 2: one unit per segment
       return Status.ok;
     }
-    if (o.knots === 'power') { // eq. (7)
-      const s = powerInterval(sub(p, from, this.di_), this.N, o.beta, iv);
+    if (o.knots === 'power') { // eq. (7), beta = iv.beta
+      const s = powerIntervalOf(sub(p, from, this.di_), this.N, iv);
       iv.h *= o.timeScale;
       return s !== Status.ok ? s : Number.isFinite(iv.h) ? Status.ok : Status.badParameter;
     }
     // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
     // less than catchUp of the data interval
-    iv.h = time - kFrom;
-    const floor = o.catchUp * (time - dataFrom);
+    iv.h = iv.time - iv.kFrom;
+    const floor = o.catchUp * (iv.time - iv.dataFrom);
     if (!(iv.h >= floor)) iv.h = floor;
     return Number.isFinite(iv.h) && iv.h > 0 ? Status.ok : Status.badParameter;
   }
-  private scale(): number {
+
+  // ---- tangents: tangentRules.ts with the stream's rule, end conditions and scale c = scale_,
+  // written out because c is a double (see scale_)
+  // TPS: m_j = c q_{j-1} (eq. 2: alpha D_{r,r-1}; recursive 7.2.1 / eq. 11: D_{r,r-1} / s_{r-1}).
+  private threePointTangent(prev: ChordQuotient, out: Point): Point {
+    const c = this.scale_, q = prev.q;
+    for (let i = 0; i < out.length; ++i) out[i] = c * q[i]!;
+    return out;
+  }
+  // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent (ERRATA C).
+  private catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, out: Point): Point {
+    const c = this.scale_, inv = 1 / (prev.h + next.h);
+    for (let i = 0; i < out.length; ++i) out[i] = c * (next.h * prev.q[i]! + prev.h * next.q[i]!) * inv;
+    return out;
+  }
+  // knotTangent: the tangent at a knot from its two sides, the end conditions where a side is missing.
+  private knotTangent(prev: ChordQuotient, next: ChordQuotient, out: Point): Point {
     const o = this.opt_;
-    if (o.knots !== 'uniform') return 1;
-    const alpha = o.alpha !== undefined ? o.alpha : o.rule === 'threePoint' ? 1 : 0.5;
-    return uniformScale(o.rule, alpha);
+    if (!prev.present && !next.present) return out.fill(0); // all points coincide
+    if (!prev.present) {
+      if (o.start.kind === 'zero') return out.fill(0);
+      if (o.start.kind === 'tangent') { out.set(o.start.tangent); return out; }
+      // extend: the virtual previous chord equals the next one
+      return o.rule === 'threePoint' ? this.threePointTangent(next, out) : this.catmullRomTangent(next, next, out);
+    }
+    if (o.rule === 'threePoint') return this.threePointTangent(prev, out);
+    if (!next.present) {
+      if (o.end.kind === 'zero') return out.fill(0);
+      if (o.end.kind === 'tangent') { out.set(o.end.tangent); return out; }
+      return this.catmullRomTangent(prev, prev, out); // extend
+    }
+    return this.catmullRomTangent(prev, next, out);
+  }
+  // The tail from an anchor with tangent m over the horizon hc_ stays finite (position,
+  // acceleration) (C++: the static member tail_ok).
+  private tailOk(m: PointLike): boolean {
+    const H = this.hc_, invH = 1 / H; // the acceleration is (-1/H) m, as tailAfter computes it
+    for (let i = 0; i < this.N; ++i)
+      if (!Number.isFinite(m[i]! * H) || !Number.isFinite(m[i]! * invH)) return false;
+    return true;
   }
 
   // ---- push ---------------------------------------------------------------------------------
-  private pushImpl(p: Point, time: number): Status {
+  // p with data time time_.
+  private pushImpl(p: Point): Status {
     if (!allFinite(p, this.N)) return Status.notFinite;
     if (this.countPoints_ === 0) { // the first point: the anchor
-      const start = this.opt_.start;
+      const start = this.opt_.start, time = this.time_;
       this.ka_ = this.timed() ? time : 0;
       this.pa_.set(p);
       this.maKnown_ = start.kind !== 'extend';
@@ -479,96 +604,121 @@ export class Stream {
       ++this.pushed_;
       return Status.ok;
     }
-    return this.opt_.rule === 'threePoint' ? this.pushThreePoint(p, time) : this.pushCatmullRom(p, time);
+    return this.opt_.rule === 'threePoint' ? this.pushThreePoint(p) : this.pushCatmullRom(p);
   }
 
   // Where the curve goes on from, into `out`: the anchor, or for a late point the tail at the
   // clock, so that the output rejoins from where it is, C1 (docs/streaming.md).
   private resumeState(late: boolean, out: Kinematics): Kinematics {
-    if (late) return this.tailAt(this.clock_, out);
+    if (late) {
+      this.tau_ = this.clock_ - this.ka_; // tailAt(clock)
+      return this.tailAfter(out);
+    }
     out.position.set(this.pa_);
     out.velocity.set(this.ma_);
     out.acceleration.fill(0);
     return out;
   }
-  // The chord from there to p, into q (nothing changes).
-  private chordTo(late: boolean, p: Point, time: number, q: ChordQuotient): Status {
+  // The chord from there to p (data time time_), into q (nothing changes).
+  private chordTo(late: boolean, p: Point, q: ChordQuotient): Status {
     const from = this.resumeState(late, this.kf_).position;
-    const s = this.interval(from, late ? this.clock_ : this.ka_, this.anchorDataTime_, p, time, this.iv_);
+    const iv = this.iv_;
+    iv.kFrom = late ? this.clock_ : this.ka_;
+    iv.dataFrom = this.anchorDataTime_;
+    iv.time = this.time_;
+    const s = this.interval(from, p, iv);
     if (s !== Status.ok) return s;
-    makeQuotient(sub(p, from, this.d_), this.iv_.h, q);
+    q.h = iv.h;
+    makeQuotientOf(sub(p, from, this.d_), q);
     return allFinite(q.q, this.N) ? Status.ok : Status.badParameter;
   }
-  // The segment the stream would append from where it goes on to `to` (length h, end tangent m1),
-  // into seg, checked to stay finite, also in the tail that would follow it.
-  private candidate(late: boolean, h: number, to: Point, m1: Point, seg: HermiteSegment): Status {
+  // The segment the stream would append from where it goes on to `to` (length q.h, end tangent
+  // m1), into seg, checked to stay finite, also in the tail that would follow it.
+  private candidate(late: boolean, q: ChordQuotient, to: Point, m1: Point, seg: HermiteSegment): Status {
     const from = this.resumeState(late, this.kf_);
-    seg.set(late ? this.clock_ : this.ka_, h, from.position, to, from.velocity, m1);
-    return wellFormed(seg) && tailOk(m1, this.horizonAfter(h), this.N) ? Status.ok : Status.badParameter;
+    seg.t0 = late ? this.clock_ : this.ka_;
+    seg.h = q.h;
+    seg.setHermite(from.position, to, from.velocity, m1);
+    this.horizonAfter(q);
+    return wellFormed(seg) && this.tailOk(m1) ? Status.ok : Status.badParameter;
   }
   // The point is accepted: the tail already output is recorded, p is counted.
-  private accept(late: boolean, time: number): void {
-    if (late) this.commitTail(this.clock_);
+  private accept(late: boolean): void {
+    if (late) {
+      this.upTo_ = this.clock_;
+      this.commitTail();
+    }
     ++this.pushed_;
-    this.lastDataTime_ = time;
+    this.lastDataTime_ = this.time_;
   }
 
   // TPS: the segment anchor -> p is final as soon as p arrives (eq. 2 / 7.2.1 / ERRATA D).
-  private pushThreePoint(p: Point, time: number): Status {
+  private pushThreePoint(p: Point): Status {
     const late = this.hasClock_ && this.clock_ > this.ka_;
     const q = this.q_;
-    let s = this.chordTo(late, p, time, q);
+    let s = this.chordTo(late, p, q);
     if (s !== Status.ok) return s;
     const seg = this.seg_, m1 = this.m1_;
     if (q.present) {
-      threePointTangent(q, this.scale(), m1);
+      this.threePointTangent(q, m1);
       if (!late && !this.maKnown_) { // the first segment: its start tangent from the start condition
-        const m0 = knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_);
-        seg.set(this.ka_, q.h, this.pa_, p, m0, m1);
-        s = wellFormed(seg) && tailOk(m1, this.horizonAfter(q.h), this.N) ? Status.ok : Status.badParameter;
+        const m0 = this.knotTangent(this.absent_, q, this.m0_);
+        seg.t0 = this.ka_;
+        seg.h = q.h;
+        seg.setHermite(this.pa_, p, m0, m1);
+        this.horizonAfter(q);
+        s = wellFormed(seg) && this.tailOk(m1) ? Status.ok : Status.badParameter;
       } else {
-        s = this.candidate(late, q.h, p, m1, seg);
+        s = this.candidate(late, q, p, m1, seg);
       }
       if (s !== Status.ok) return s;
     }
-    if (!this.roomFor((late ? this.tailPieces(this.clock_) : 0) + (q.present ? 1 : 0), this.count_)) return Status.historyFull;
-    this.accept(late, time);
+    this.upTo_ = this.clock_;
+    if (!this.roomFor((late ? this.tailPieces() : 0) + (q.present ? 1 : 0), this.count_)) return Status.historyFull;
+    this.accept(late);
     if (!q.present) return Status.ok; // repeated point under the power rule: skipped
-    this.makeFinal(seg, q.h, p, m1, time);
+    this.makeFinal(seg, q, p, m1);
+    this.anchorDataTime_ = this.time_;
     return Status.ok;
   }
-  // seg (length h, ending at p with tangent m, data time `time`) is final; its end is the anchor.
-  private makeFinal(seg: HermiteSegment, h: number, p: PointLike, m: PointLike, time: number): void {
+  // seg (length q.h, ending at p with tangent m) is final; its end is the anchor. The caller sets
+  // anchorDataTime_, the data time of p.
+  private makeFinal(seg: HermiteSegment, q: ChordQuotient, p: PointLike, m: PointLike): void {
     this.append(seg);
-    this.ka_ = seg.t0 + h;
-    this.lastH_ = h;
+    this.ka_ = seg.t0 + q.h;
+    this.lastH_ = q.h;
     this.pa_.set(p);
     this.ma_.set(m);
     this.maKnown_ = true;
-    this.anchorDataTime_ = time;
     ++this.countPoints_;
   }
 
   // CR: the segment anchor -> pending becomes final when the point after it arrives (eq. 9).
-  private pushCatmullRom(p: Point, time: number): Status {
+  private pushCatmullRom(p: Point): Status {
     const late = this.hasClock_ && this.clock_ > this.ka_;
-    const pieces = late ? this.tailPieces(this.clock_) : 0;
+    this.upTo_ = this.clock_;
+    const pieces = late ? this.tailPieces() : 0;
     if (!this.hasPending_) { // the first point after the anchor
       const q = this.q_;
-      const s = this.chordTo(late, p, time, q);
+      const s = this.chordTo(late, p, q);
       if (s !== Status.ok) return s;
       const m0 = q.present && !late && !this.maKnown_
-        ? knotTangent(this.opt_.rule, this.absent_, q, this.scale(), this.opt_.start, this.opt_.start, this.m0_)
+        ? this.knotTangent(this.absent_, q, this.m0_)
         : this.resumeState(late, this.kf_).velocity;
       // the horizon of the tail once p is pending (before the first final segment, its chord's)
-      const H = this.opt_.horizon > 0 || this.lastH_ > 0 || !q.present ? this.horizon() : q.h;
-      if (!tailOk(m0, H, this.N)) return Status.badParameter;
+      if (this.opt_.horizon > 0 || this.lastH_ > 0 || !q.present) {
+        this.horizonNow();
+        this.hc_ = this.hz_;
+      } else {
+        this.hc_ = q.h;
+      }
+      if (!this.tailOk(m0)) return Status.badParameter;
       if (!this.roomFor(pieces, this.count_)) return Status.historyFull;
-      this.accept(late, time);
+      this.accept(late);
       if (!q.present) return Status.ok;
       this.ma_.set(m0);
       this.maKnown_ = true;
-      this.setPending(p, time, q);
+      this.setPending(p, q);
       return Status.ok;
     }
     // the chord anchor -> pending (from the clock for a late point), then pending -> p, which
@@ -576,26 +726,32 @@ export class Stream {
     const qp = this.qpl_;
     let s = this.pendingChord(late, qp);
     if (s !== Status.ok) return s;
-    s = this.interval(this.pp_, (late ? this.clock_ : this.ka_) + qp.h, this.pendingDataTime_, p, time, this.iv_);
+    const iv = this.iv_;
+    iv.kFrom = (late ? this.clock_ : this.ka_) + qp.h;
+    iv.dataFrom = this.pendingDataTime_;
+    iv.time = this.time_;
+    s = this.interval(this.pp_, p, iv);
     if (s !== Status.ok) return s;
-    const q = makeQuotient(sub(p, this.pp_, this.d_), this.iv_.h, this.q_);
+    const q = this.q_;
+    q.h = iv.h;
+    makeQuotientOf(sub(p, this.pp_, this.d_), q);
     if (!allFinite(q.q, this.N)) return Status.badParameter;
     if (!q.present) { // repeated pending point under the power rule: skipped
       ++this.pushed_;
-      this.lastDataTime_ = time;
+      this.lastDataTime_ = this.time_;
       return Status.ok;
     }
     const seg = this.seg_, mp = this.m1_;
     if (qp.present) {
-      catmullRomTangent(qp, q, this.scale(), mp);
-      s = this.candidate(late, qp.h, this.pp_, mp, seg);
+      this.catmullRomTangent(qp, q, mp);
+      s = this.candidate(late, qp, this.pp_, mp, seg);
       if (s !== Status.ok) return s;
     }
     if (!this.roomFor(pieces + (qp.present ? 1 : 0), this.count_)) return Status.historyFull;
-    this.accept(late, time);
+    this.accept(late);
     copyQuotient(qp, this.qp_);
     if (qp.present) this.finalizePending(seg, mp); // else the clock stands on the pending point itself
-    this.setPending(p, time, q);
+    this.setPending(p, q);
     return Status.ok;
   }
   // The chord anchor -> pending point, into `qp`: as it stands, or for a late point re-measured
@@ -605,26 +761,35 @@ export class Stream {
       copyQuotient(this.qp_, qp);
       return Status.ok;
     }
-    const from = this.tailAt(this.clock_, this.kt_).position;
-    const s = this.interval(from, this.clock_, this.anchorDataTime_, this.pp_, this.pendingDataTime_, this.iv_);
+    this.tau_ = this.clock_ - this.ka_; // tailAt(clock)
+    const from = this.tailAfter(this.kt_).position;
+    const iv = this.iv_;
+    iv.kFrom = this.clock_;
+    iv.dataFrom = this.anchorDataTime_;
+    iv.time = this.pendingDataTime_;
+    const s = this.interval(from, this.pp_, iv);
     if (s !== Status.ok) return s;
-    makeQuotient(sub(this.pp_, from, this.d_), this.iv_.h, qp);
+    qp.h = iv.h;
+    makeQuotientOf(sub(this.pp_, from, this.d_), qp);
     return allFinite(qp.q, this.N) ? Status.ok : Status.badParameter;
   }
   // The segment anchor -> pending point (seg, end tangent mp) is final; the pending point is the anchor.
   private finalizePending(seg: HermiteSegment, mp: Point): void {
-    this.makeFinal(seg, this.qp_.h, this.pp_, mp, this.pendingDataTime_);
+    this.makeFinal(seg, this.qp_, this.pp_, mp);
+    this.anchorDataTime_ = this.pendingDataTime_;
   }
-  private setPending(p: Point, time: number, q: ChordQuotient): void {
+  // p (data time time_) is pending, q the chord to it.
+  private setPending(p: Point, q: ChordQuotient): void {
     this.pp_.set(p);
-    this.pendingDataTime_ = time;
+    this.pendingDataTime_ = this.time_;
     copyQuotient(q, this.qp_);
     this.hasPending_ = true;
   }
 
   // ---- retarget -----------------------------------------------------------------------------
-  private retargetImpl(p: Point, at: number, time: number): Status {
-    const N = this.N;
+  // p with data time time_, at = at_.
+  private retargetImpl(p: Point): Status {
+    const N = this.N, at = this.at_;
     if (!allFinite(p, N)) return Status.notFinite;
     if (!Number.isFinite(at)) return Status.notFinite;
     if (this.countPoints_ === 0) return Status.notReady;
@@ -632,10 +797,15 @@ export class Stream {
     const lo = this.hasClock_ ? this.clock_ : this.count_ > 0 ? this.ringAt(this.count_ - 1).t0 : this.ka_;
     if (at < lo) return Status.outOfDomain;
     // inside the final curve the current segment ends at its knot; past it the tail is current
-    if (lo < this.ka_ && this.count_ > 0 && at > this.ringAt(this.find(lo)).t1()) return Status.outOfDomain;
+    if (lo < this.ka_ && this.count_ > 0) {
+      this.tf_ = lo;
+      const s = this.ringAt(this.find());
+      if (at > s.t0 + s.h) return Status.outOfDomain; // s.t1()
+    }
     const k = this.kr_;
-    if (this.peek(at, k) !== Status.ok) return Status.outOfDomain;
-    const speed = norm(k.velocity, N);
+    this.tq_ = at;
+    if (this.peekAt(k) !== Status.ok) return Status.outOfDomain;
+    const speed = normTo(k.velocity, N, this.len_).value;
     const b0 = this.opt_.retargetBeta0;
     const m = this.mr_;
     if (b0 === 0 || !(speed > 0)) {
@@ -644,10 +814,15 @@ export class Stream {
       const f = 1 / Math.pow(speed, b0); // eq. 12, G1 for beta_0 != 0
       for (let i = 0; i < N; ++i) m[i] = f * k.velocity[i]!;
     }
-    const s = this.interval(k.position, at, at, p, time, this.iv_);
+    const iv = this.iv_;
+    iv.kFrom = at;
+    iv.dataFrom = at;
+    iv.time = this.time_;
+    const s = this.interval(k.position, p, iv);
     if (s !== Status.ok) return s;
-    const h = this.iv_.h;
-    const q = makeQuotient(sub(p, k.position, this.d_), h, this.q_);
+    const q = this.q_;
+    q.h = iv.h;
+    makeQuotientOf(sub(p, k.position, this.d_), q);
     if (!allFinite(q.q, N) || !allFinite(m, N)) return Status.badParameter;
     // the plan: keep the history up to `at` (the current segment cut there), then the new segment
     const inTail = at > this.ka_ || this.count_ === 0;
@@ -655,12 +830,15 @@ export class Stream {
     const cut = this.cut_;
     let hasCut = false;
     if (!inTail) {
-      const i = this.find(at);
+      this.tf_ = at;
+      const i = this.find();
       const cur = this.ringAt(i);
       keep = i; // `at` is the start of that segment: drop it
       if (cur.t0 < at && !cur.skipped()) {
         const a = cur.kinematicsAt(0, this.k0_);
-        cut.set(cur.t0, at - cur.t0, a.position, k.position, a.velocity, k.velocity);
+        cut.t0 = cur.t0;
+        cut.h = at - cur.t0;
+        cut.setHermite(a.position, k.position, a.velocity, k.velocity);
         hasCut = !cut.skipped(); // a piece too short to carry a tangent is dropped
         if (hasCut && !wellFormed(cut)) return Status.badParameter;
         keep = hasCut ? i + 1 : i;
@@ -668,17 +846,23 @@ export class Stream {
     }
     const tps = this.opt_.rule === 'threePoint';
     const seg = this.seg_;
-    const m1 = threePointTangent(q, this.scale(), this.m1_);
+    const m1 = this.threePointTangent(q, this.m1_);
     if (tps && q.present) {
-      seg.set(at, h, k.position, p, m, m1);
-      if (!wellFormed(seg) || !tailOk(m1, this.horizonAfter(h), N)) return Status.badParameter;
-    } else if (!tailOk(m, this.horizon(), N)) {
-      return Status.badParameter;
+      seg.t0 = at;
+      seg.h = q.h; // h = iv.h > 0
+      seg.setHermite(k.position, p, m, m1);
+      this.horizonAfter(q);
+      if (!wellFormed(seg) || !this.tailOk(m1)) return Status.badParameter;
+    } else {
+      this.horizonNow();
+      this.hc_ = this.hz_;
+      if (!this.tailOk(m)) return Status.badParameter;
     }
-    const pieces = at > this.ka_ ? this.tailPieces(at) : 0;
+    this.upTo_ = at;
+    const pieces = at > this.ka_ ? this.tailPieces() : 0;
     if (!this.roomFor(pieces + (tps && q.present ? 1 : 0), keep)) return Status.historyFull;
     // accepted
-    if (at > this.ka_) this.commitTail(at);
+    if (at > this.ka_) this.commitTail(); // up to at
     if (!inTail) {
       this.count_ = keep;
       if (hasCut) this.ringAt(keep - 1).copyFrom(cut);
@@ -690,15 +874,30 @@ export class Stream {
     this.hasPending_ = false;
     this.anchorDataTime_ = at;
     ++this.pushed_;
-    this.lastDataTime_ = this.timed() ? time : this.lastDataTime_;
+    this.lastDataTime_ = this.timed() ? this.time_ : this.lastDataTime_;
     if (!q.present) return Status.ok;
     if (tps) {
-      this.makeFinal(seg, h, p, m1, time);
+      this.makeFinal(seg, q, p, m1);
+      this.anchorDataTime_ = this.time_;
     } else {
-      this.setPending(p, time, q);
+      this.setPending(p, q);
       ++this.countPoints_;
     }
     return Status.ok;
+  }
+
+  // Where retarget's `at` may lie, in words, with the bounds retargetImpl checks.
+  private currentSegment(): string {
+    const newest = this.count_ > 0;
+    const lo = this.hasClock_ ? this.clock_ : newest ? this.ringAt(this.count_ - 1).t0 : this.ka_;
+    const from = this.hasClock_ ? `from the clock ${lo}`
+      : `from ${lo} (nothing sampled yet: the start of ${newest ? 'the newest segment' : 'the tail after the first point'})`;
+    if (lo < this.ka_ && newest) {
+      this.tf_ = lo;
+      const s = this.ringAt(this.find());
+      return `${from} to its end ${s.t0 + s.h}`;
+    }
+    return `${from} on`;
   }
 
   // The message of a throwing variant: which argument was rejected, and why.
@@ -714,8 +913,7 @@ export class Stream {
           ? `${timeName} = ${time} must be later than at = ${at}`
           : `${timeName} = ${time} must be later than the previous time ${this.lastDataTime_}`;
       case Status.notReady: return 'the stream has no point yet';
-      case Status.outOfDomain:
-        return `at = ${at} must lie in the current segment, from the clock ${this.clock()} on (docs/streaming.md)`;
+      case Status.outOfDomain: return `at = ${at} must lie in the current segment, ${this.currentSegment()} (docs/streaming.md)`;
       case Status.historyFull:
         return `the stream holds history = ${this.opt_.history} segments the clock has not passed yet; sample further first, or raise history`;
       case Status.badParameter:

@@ -48,7 +48,17 @@ export interface ChordQuotient {
 }
 
 export function chordQuotient(dim: number): ChordQuotient {
-  return { q: new Float64Array(dim), h: 0, present: false };
+  return new Quotient(dim);
+}
+// A class rather than a literal, so that h, written on the stream's hot paths, stays a double
+// stored in place (see NumberOut in point.ts).
+class Quotient implements ChordQuotient {
+  readonly q: Point;
+  h = 0;
+  present = false;
+  constructor(dim: number) {
+    this.q = new Float64Array(dim);
+  }
 }
 
 export function copyQuotient(from: ChordQuotient, to: ChordQuotient): ChordQuotient {
@@ -60,11 +70,16 @@ export function copyQuotient(from: ChordQuotient, to: ChordQuotient): ChordQuoti
 
 // Writes the quotient of chord d over h into `out` (a fresh, absent quotient if h <= 0).
 export function makeQuotient(d: PointLike, h: number, out: ChordQuotient): ChordQuotient {
-  const N = out.q.length;
+  out.h = h;
+  return makeQuotientOf(d, out);
+}
+// makeQuotient(d, out.h, out): h read from `out`, so that no double crosses the call (the stream's
+// form; V8 boxes a double passed to a call it does not inline).
+export function makeQuotientOf(d: PointLike, out: ChordQuotient): ChordQuotient {
+  const N = out.q.length, h = out.h;
   if (h > 0) {
     const inv = 1 / h;
     for (let i = 0; i < N; ++i) out.q[i] = inv * d[i]!;
-    out.h = h;
     out.present = true;
   } else {
     out.q.fill(0);

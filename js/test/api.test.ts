@@ -1,9 +1,10 @@
 // The public API: input forms, options, domain policy, statuses, messages that name the argument,
 // the one-shot functions against the curve (as tests/cpp/test_api.cpp), and the version.
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import {
-  CatmullRomSpline, InvalidInput, Parameterization, Spline, Status, Stream, ThreePointSpline, catmullRomAt,
+  CatmullRomSpline, Curve, DBL_MIN, InvalidInput, Parameterization, Spline, Status, Stream, ThreePointSpline, catmullRomAt,
   catmullRomRecursiveAt, makeKinematics, threePointAt, threePointRecursiveAt, version,
 } from '../src/index.js';
 import { distInf, maxAbsOf, randomPoint, rng, seed, count } from './helpers.js';
@@ -258,5 +259,206 @@ describe('package', () => {
     expect(hpp).toContain(`#define THREEPOINT_VERSION_STRING "${version}"`);
     const pkg = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8')) as { version: string };
     expect(pkg.version).toBe(version);
+  });
+});
+
+// spline.hpp build(): every segment's 6 c, 6 c / h and 6 c / h^2 finite, for each coefficient c
+// (so that position, velocity and acceleration stay finite at every w in [0, 1]).
+describe('the builder refuses segments whose derivatives overflow (spline.hpp build())', () => {
+  const MAX = Number.MAX_VALUE;
+  it('one uniform TPS segment [0, x]: coefficients (0, x, 0, 0), refused exactly when 6 x overflows', () => {
+    // alpha = 1, extend: m0 = m1 = D = x, h = 1, so c1 = h m0 = x and c2 = 3D - 2h m0 - h m1 = 0 = c3
+    const ok = new ThreePointSpline([[0], [MAX / 7]]);
+    expect(Array.from(ok.segments[0]!.c)).toEqual([0, MAX / 7, 0, 0]);
+    expect(Number.isFinite(6 * (MAX / 5))).toBe(false);
+    const e = thrown(() => new ThreePointSpline([[0], [MAX / 5]]));
+    expect(e).toBeInstanceOf(InvalidInput);
+    expect(e.code).toBe(Status.badParameter);
+    expect(e.message).toBe('threepoint: segment 0 overflows (its coefficients or derivatives); scale the points');
+  });
+  it('the review repro: P = [0, 2e307, 0] is refused instead of sampling NaN and Infinity', () => {
+    expect(thrown(() => new ThreePointSpline([[0], [2e307], [0]]).sample(2, undefined, 2)).code).toBe(Status.badParameter);
+  });
+  it('times: h = 1e-200 makes c / h^2 ~ 1e400 overflow (refused, naming the times); h = 1e-150 does not', () => {
+    const e = thrown(() => new ThreePointSpline([[0, 0], [1, 1], [2, 0]], { times: [0, 1e-200, 2e-200] }));
+    expect(e.code).toBe(Status.badParameter);
+    expect(e.message).toBe('threepoint: segment 0 overflows (its coefficients or derivatives); scale the points or the times');
+    const c = new ThreePointSpline([[0, 0], [1, 1], [2, 0]], { times: [0, 1e-150, 2e-150] });
+    for (const t of [0, 0.5e-150, 1e-150, 1.5e-150, 2e-150])
+      for (const d of [0, 1, 2]) expect(Array.from(c.evaluate(t, d)).every(Number.isFinite)).toBe(true);
+  });
+  it('every segment is checked, and the message names the segment', () => {
+    // segment 1 ends with a tangent of about D / 1e-200 (eq. 9), but over h = 1: finite; segment 2
+    // has h = 1e-200, and c / h^2 overflows
+    const e = thrown(() => new CatmullRomSpline([[0, 0], [1, 0], [2, 0], [3, 1]], { times: [-2, -1, 0, 1e-200] }));
+    expect(e.message).toMatch(/^threepoint: segment 2 overflows/);
+  });
+});
+
+// spline.hpp validate(): a time interval must be a normal number (!(dt >= DBL_MIN) is refused).
+describe('subnormal time intervals (spline.hpp validate())', () => {
+  it('the review repro: times [0, 5e-324] are refused (the segment would be skipped and miss P[1])', () => {
+    const e = thrown(() => new ThreePointSpline([[0, 0], [1, 0]], { times: [0, 5e-324] }));
+    expect(e.code).toBe(Status.badParameter);
+    expect(e.message).toBe('threepoint: times: the interval after times[0] is subnormal (too small to divide by)');
+  });
+  it('the boundary is DBL_MIN: the largest subnormal interval is refused, DBL_MIN itself interpolates', () => {
+    const below = DBL_MIN - Number.MIN_VALUE; // the largest subnormal
+    expect(thrown(() => new ThreePointSpline([[0], [DBL_MIN / 8]], { times: [0, below] })).message).toMatch(/interval after times\[0\] is subnormal/);
+    // points small enough that c / h^2 stays finite: P[1] is reached at t = DBL_MIN
+    const c = new ThreePointSpline([[0], [DBL_MIN / 8]], { times: [0, DBL_MIN] });
+    expect(c.evaluate(DBL_MIN)[0]).toBe(DBL_MIN / 8);
+  });
+  it('names the interval, and an interval that overflows is still refused as overflowing', () => {
+    expect(thrown(() => new ThreePointSpline([[0], [1], [2]], { times: [-1, 0, 1e-310] })).message)
+      .toMatch(/interval after times\[1\] is subnormal/);
+    expect(thrown(() => new ThreePointSpline([[0], [1]], { times: [-Number.MAX_VALUE, Number.MAX_VALUE] })).message)
+      .toBe('threepoint: times: the interval after times[0] overflows');
+  });
+});
+
+describe('rows that are not arrays of numbers', () => {
+  it.each([['null', null], ['a number', 5], ['a string', 'ab'], ['undefined', undefined]])('P[1] %s', (what, row) => {
+    const e = thrown(() => new ThreePointSpline([[0, 0], row as unknown as number[], [1, 1]]));
+    expect(e.code).toBe(Status.sizeMismatch);
+    expect(e.message).toMatch(/^threepoint: points: P\[1\] is not an array of numbers \(got /);
+    expect(e.message).not.toMatch(/0 coordinates/);
+  });
+  it('a row of the wrong length is still counted', () => {
+    expect(thrown(() => new ThreePointSpline([[0, 0], [1, 2, 3]])).message).toBe('threepoint: points: P[1] has 3 coordinates, P[0] has 2');
+  });
+});
+
+// TypeScript's check where C++ types need none (docs/typescript.md, "Errors"): an output of fewer
+// than dim values is size_mismatch, never 'ok' with values missing.
+describe('outputs too small for the dimension', () => {
+  const c = new ThreePointSpline(pts, { beta: 0.5 });
+  const short = (which: 'position' | 'velocity' | 'acceleration') => {
+    const k = makeKinematics(2);
+    k[which] = new Float64Array(1);
+    return k;
+  };
+  it.each(['position', 'velocity', 'acceleration'] as const)('tryKinematics with a short %s', (which) => {
+    expect(c.tryKinematics(1, short(which))).toBe(Status.sizeMismatch);
+    expect(c.tryKinematics(1, makeKinematics(2))).toBe(Status.ok);
+  });
+  it('maxChordDeviation refuses an output shorter than size()', () => {
+    const e = thrown(() => c.maxChordDeviation(new Float64Array(c.size() - 1)));
+    expect(e.code).toBe(Status.sizeMismatch);
+    expect(e.message).toMatch(/at least size\(\) = 4 values, got 3/);
+    const out = c.maxChordDeviation(new Float64Array(c.size()));
+    for (let r = 0; r < c.size(); ++r) expect(out[r]).toBe(c.chordDeviation(r).distance);
+  });
+});
+
+describe('one-shot functions check every point against p0', () => {
+  const a = [0, 0], b = [1, 2], d = [3, 3], e = [4, 1];
+  const cases: [string, (bad: number[], at: number) => unknown][] = [
+    ['threePointAt', (x, i) => threePointAt(i === 0 ? x : a, b, i === 2 ? x : d, 0.5, 1)],
+    ['threePointRecursiveAt', (x, i) => threePointRecursiveAt(i === 0 ? x : a, b, i === 2 ? x : d, 0.5, 0.5)],
+    ['catmullRomAt', (x, i) => catmullRomAt(i === 0 ? x : a, b, i === 2 ? x : d, i === 3 ? x : e, 0.5, 0.5)],
+    ['catmullRomRecursiveAt', (x, i) => catmullRomRecursiveAt(i === 0 ? x : a, b, i === 2 ? x : d, i === 3 ? x : e, 0.5, 0.5)],
+  ];
+  const names = ['pm', 'p0', 'p1', 'p2'];
+  it.each(cases)('%s', (_, f) => {
+    for (const at of [0, 2, 3]) {
+      if (at === 3 && _.startsWith('threePoint')) continue; // no p2
+      for (const bad of [[7], [7, 7, 7]]) {
+        const err = thrown(() => f(bad, at));
+        expect(err).toBeInstanceOf(InvalidInput);
+        expect(err.code).toBe(Status.sizeMismatch);
+        expect(err.message).toBe(`threepoint: ${names[at]} must have 2 coordinates (as p0), got ${bad.length}`);
+      }
+    }
+    expect(Array.from(f([0, 0], -1) as Float64Array).every(Number.isFinite)).toBe(true);
+  });
+  it('a wrong out is InvalidInput(size_mismatch) too', () => {
+    const err = thrown(() => threePointAt(a, b, d, 0.5, 1, new Float64Array(3)));
+    expect(err).toBeInstanceOf(InvalidInput);
+    expect(err.code).toBe(Status.sizeMismatch);
+    expect(err.message).toBe('threepoint: out must have 2 coordinates (as p0), got 3');
+  });
+});
+
+// curve.hpp sample_parameters, kinematics_clamped, chord_distance_at and clamp.
+describe('sampleParameters, kinematicsClamped, chordDistanceAt, clamp (curve.hpp)', () => {
+  const c = new CatmullRomSpline([[0, 0], [1, 2], [1, 2], [3, 3], [4, 1], [6, 2]], { beta: 0.5 }); // segment 1 skipped
+  it('sampleParameters: t = k_r + (i / per) h_r per segment, then the domain end', () => {
+    const per = 7, t = c.sampleParameters(per, new Float64Array(c.sampleCount(per)));
+    expect(t.length).toBe(c.size() * per + 1);
+    for (let r = 0; r < c.size(); ++r) {
+      const k0 = c.knots[r]!, h = c.knots[r + 1]! - k0;
+      for (let i = 0; i < per; ++i) expect(t[r * per + i]).toBeCloseTo(k0 + (i / per) * h, 14);
+    }
+    expect(t[c.size() * per]).toBe(c.domainEnd());
+    expect(t[per]).toBe(t[2 * per - 1]); // the skipped segment: all at its knot
+  });
+  it('sampleParameters: the curve at those parameters is what sample() writes', () => {
+    const per = 5, t = c.sampleParameters(per), xy = c.sample(per);
+    for (let j = 0; j < t.length; ++j) {
+      // the domain end belongs to the last segment; a skipped segment's rows are its start point
+      const p = c.evaluateUnchecked(t[j]!);
+      expect(distInf(p, xy.subarray(2 * j, 2 * j + 2))).toBeLessThanOrEqual(1e-12 * 6);
+    }
+  });
+  it('sampleParameters: the statuses of C++', () => {
+    expect(c.trySampleParameters(0, new Float64Array(100))).toBe(Status.badParameter);
+    expect(c.trySampleParameters(2.5, new Float64Array(100))).toBe(Status.badParameter);
+    expect(c.trySampleParameters(3, new Float64Array(c.sampleCount(3) - 1))).toBe(Status.sizeMismatch);
+    expect(c.trySampleParameters(3, new Float64Array(c.sampleCount(3)))).toBe(Status.ok);
+    const empty = new Curve(new Float64Array(0), [], new Uint8Array(0), 'threePoint', 2);
+    expect(empty.trySampleParameters(3, new Float64Array(10))).toBe(Status.tooFewPoints);
+    expect(thrown(() => c.sampleParameters(0)).code).toBe(Status.badParameter);
+    expect(thrown(() => c.sampleParameters(3, new Float64Array(2))).code).toBe(Status.sizeMismatch);
+    expect(thrown(() => empty.sampleParameters(3)).code).toBe(Status.tooFewPoints);
+  });
+  it('clamp: into [k_0, k_{n-1}], NaN to k_0', () => {
+    const a = c.domainBegin(), b = c.domainEnd(), mid = (a + b) / 2;
+    expect([c.clamp(a - 3), c.clamp(NaN), c.clamp(mid), c.clamp(b + 5), c.clamp(-Infinity), c.clamp(Infinity)])
+      .toEqual([a, a, mid, b, a, b]);
+  });
+  it('kinematicsClamped equals the kinematics at the clamped parameter', () => {
+    const a = c.domainBegin(), b = c.domainEnd();
+    for (const [t, at] of [[a - 3, a], [NaN, a], [(a + b) / 3, (a + b) / 3], [b + 5, b]] as const) {
+      const got = c.kinematicsClamped(t), want = makeKinematics(2);
+      expect(c.tryKinematics(at, want)).toBe(Status.ok);
+      expect(got).toEqual(want);
+    }
+  });
+  it('chordDistanceAt: the distance of F(t) from the line through P_r and P_{r+1}', () => {
+    const P = [[0, 0], [1, 2], [1, 2], [3, 3], [4, 1], [6, 2]];
+    for (let j = 0; j <= 50; ++j) {
+      const t = c.domainBegin() + (c.domainEnd() - c.domainBegin()) * j / 50;
+      const r = c.locate(t).segment, F = c.evaluateUnchecked(t);
+      const p0 = P[r]!, p1 = P[r + 1]!, dx = p1[0]! - p0[0]!, dy = p1[1]! - p0[1]!;
+      const ex = F[0]! - p0[0]!, ey = F[1]! - p0[1]!;
+      const want = Math.abs(ex * dy - ey * dx) / Math.hypot(dx, dy); // |e x D| / |D|
+      expect(c.chordDistanceAt(t)).toBeCloseTo(want, 12);
+    }
+  });
+  it('chordDistanceAt at w = 1/3 of a TPS segment is the eq. (4) maximum, chordDeviation(r)', () => {
+    const tps = new ThreePointSpline(pts);
+    for (let r = 0; r < tps.size(); ++r)
+      expect(tps.chordDistanceAt(tps.knots[r]! + 1 / 3)).toBeCloseTo(tps.chordDeviation(r).distance, 14);
+  });
+});
+
+describe('package contents (npm pack)', () => {
+  const pkg = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8')) as {
+    exports: Record<string, Record<string, string>>; files: string[];
+  };
+  it('ships the repository LICENSE, unchanged, and a README', () => {
+    expect(readFileSync(new URL('../LICENSE', import.meta.url), 'utf8')).toBe(readFileSync(new URL('../../LICENSE', import.meta.url), 'utf8'));
+    expect(readFileSync(new URL('../README.md', import.meta.url), 'utf8')).toMatch(/^# threepoint\n/);
+    expect(pkg.files).toEqual(expect.arrayContaining(['dist', 'README.md', 'LICENSE']));
+  });
+  it('has a "default" export condition, so that require() resolves', () => {
+    expect(pkg.exports['.']).toEqual({ types: './dist/index.d.ts', import: './dist/index.js', default: './dist/index.js' });
+  });
+  // the package requiring itself by name (self-reference through "exports"): needs the build
+  it.skipIf(!existsSync(new URL('../dist/index.js', import.meta.url)))('require("threepoint") loads the build', () => {
+    const t = createRequire(import.meta.url)('threepoint') as { version: string; ThreePointSpline: unknown };
+    expect(t.version).toBe(version);
+    expect(typeof t.ThreePointSpline).toBe('function');
   });
 });

@@ -403,10 +403,67 @@ describe('stream: limits', () => {
   });
 });
 
+describe('stream: outputs, messages and settings', () => {
+  const ready = (): Stream => {
+    const s = new Stream({ dim: 2 });
+    for (const p of [[0, 0], [1, 1], [2, 0]]) expect(s.push(p)).toBe(Status.ok);
+    return s;
+  };
+  it.each(['position', 'velocity', 'acceleration'] as const)('peek and sample refuse a short %s, and the clock stays', (which) => {
+    const s = ready(), k = makeKinematics(2);
+    k[which] = new Float64Array(1);
+    expect(s.peek(1.5, k)).toBe(Status.sizeMismatch);
+    expect(s.sample(1.5, k)).toBe(Status.sizeMismatch);
+    expect(s.clock()).toBe(-Infinity);
+    expect(s.sample(1.5, makeKinematics(2))).toBe(Status.ok);
+    expect(s.clock()).toBe(1.5);
+  });
+  // stream.hpp retarget_impl: `at` in [lo, end of the segment lo is in], lo the clock, or before any
+  // sample the start of the newest segment
+  it('retargetOrThrow names the real bounds of the current segment, before any sample', () => {
+    const s = ready();
+    const newest = s.segment(s.segments() - 1), lo = newest.t0, hi = newest.t1();
+    const e = (() => { try { s.retargetOrThrow([5, 5], lo - 0.5); } catch (x) { return x as InvalidInput; } return undefined; })();
+    expect(e?.code).toBe(Status.outOfDomain);
+    expect(e?.message).not.toMatch(/Infinity/);
+    expect(e?.message).toContain(`from ${lo} (nothing sampled yet: the start of the newest segment) to its end ${hi}`);
+    // the bounds are the ones retarget applies
+    expect(s.retarget([5, 5], hi + 0.25)).toBe(Status.outOfDomain);
+    expect(ready().retarget([5, 5], hi)).toBe(Status.ok);
+    expect(ready().retarget([5, 5], lo)).toBe(Status.ok);
+  });
+  it('retargetOrThrow names the clock once there is one, and the tail has no end', () => {
+    const s = ready(), k = makeKinematics(2);
+    expect(s.sample(1.25, k)).toBe(Status.ok);
+    expect(() => s.retargetOrThrow([5, 5], 1)).toThrow('at = 1 must lie in the current segment, from the clock 1.25 to its end 2 (docs/streaming.md)');
+    expect(s.sample(2.5, k)).toBe(Status.ok); // into the tail
+    expect(() => s.retargetOrThrow([5, 5], 2)).toThrow('at = 2 must lie in the current segment, from the clock 2.5 on (docs/streaming.md)');
+  });
+  it('settings() is a frozen copy: changing it throws and cannot reach the stream', () => {
+    const s = new Stream({ dim: 2, start: { kind: 'tangent', tangent: [1, 0.5] } });
+    const o = s.settings();
+    expect(Object.isFrozen(o) && Object.isFrozen(o.start) && Object.isFrozen(o.start.tangent) && Object.isFrozen(o.end.tangent)).toBe(true);
+    expect(() => { (o.start.tangent as number[])[0] = NaN; }).toThrow(TypeError);
+    expect(() => { (o as { beta: number }).beta = -1; }).toThrow(TypeError);
+    expect(s.settings().start).toEqual({ kind: 'tangent', tangent: [1, 0.5] });
+    // the first segment starts with the validated tangent: c1 = h m0 with h = 1 (uniform, timeScale 1)
+    expect(s.push([0, 0])).toBe(Status.ok);
+    expect(s.push([1, 1])).toBe(Status.ok);
+    expect(Array.from(s.segment(0).startTangentW())).toEqual([1, 0.5]);
+    // and a stream can be made from them
+    expect(new Stream(o).settings()).toEqual(o);
+  });
+});
+
 // The hot paths allocate nothing: over a million calls, not one garbage collection. The times are
 // boxed once beforehand (a double passed to a call that is not inlined is boxed by the engine: the
 // caller's cost, not the library's), and the loop writes only into typed arrays.
 describe('allocation', () => {
+  // Object literals of these shapes holding non-numbers, as any program may have: were the library's
+  // scratch objects literals of the same shapes, V8 would then store their doubles boxed (a
+  // heap number per write). Made before the library's objects, as a program's own would be.
+  const foreign: unknown[] = [{ value: 'x' }, { h: 'x' }, { h: 'x', beta: 'x' }, { q: 'x', h: 'x', present: 'x' }, { segment: 'x', w: 'x' }];
+  it('foreign literals exist', () => expect(foreign.length).toBe(5));
   it('Stream.evaluate / peek with an out-parameter, Curve.sample and evaluate into preallocated arrays', async () => {
     const { PerformanceObserver } = await import('node:perf_hooks');
     const s = new Stream({ dim: 2, rule: 'catmullRom', knots: 'power', beta: 0.5 });
@@ -445,5 +502,90 @@ describe('allocation', () => {
     }
     obs.disconnect();
     expect(out.every(Number.isFinite) && buf.every(Number.isFinite) && k.position.every(Number.isFinite)).toBe(true);
+  });
+
+  // push, late push (the tail is recorded), retarget inside a final segment (a cut) and in the tail,
+  // and finish, for both rules and every knot rule, with knots, times and points that are not
+  // integers (V8 passes an integer-valued double as a small integer, unboxed, which would hide a
+  // boxing). One period of the schedule is recorded first, with every double the loop passes boxed
+  // beforehand as above; the measured loop replays it, reset() starting each period afresh.
+  it.each([
+    ['threePoint', 'uniform'], ['threePoint', 'power'], ['threePoint', 'times'],
+    ['catmullRom', 'uniform'], ['catmullRom', 'power'], ['catmullRom', 'times'],
+  ] as const)('Stream.push, late push, retarget, finish: %s, %s knots', async (rule, knots) => {
+    const { PerformanceObserver } = await import('node:perf_hooks');
+    const PERIOD = 500, KINDS = 5; // on time, late, retarget in a segment, retarget in the tail, finish
+    const s = new Stream({ dim: 2, rule, knots, timeScale: 1.3, beta: 0.5, alpha: knots === 'uniform' ? 0.7 : undefined });
+    const timed = s.timed(), k = makeKinematics(2);
+    const boxed = (xs: number[]): number[] => {
+      const a: unknown[] = ['tagged elements'];
+      a.pop();
+      for (const x of xs) a.push(x);
+      return a as number[];
+    };
+    const pts = Array.from({ length: PERIOD + 2 }, (_, i) => Float64Array.from([Math.cos(0.9 * i) + 0.31 * i, Math.sin(1.7 * i) + 0.13]));
+    const alt = pts.map((p) => Float64Array.from([p[0]! + 0.37, p[1]! - 0.29]));
+    const ts: number[] = [], ats: number[] = [], trs: number[] = [], tps: number[] = [];
+    let bad = 0;
+    const ok = (st: Status): void => { if (st !== Status.ok) ++bad; }; // recording only
+    const prime = (): void => {
+      s.reset();
+      ok(timed ? s.push(pts[0]!, 0.25) : s.push(pts[0]!));
+      ok(timed ? s.push(pts[1]!, 1.55) : s.push(pts[1]!));
+    };
+    // one period, recording every double the loop passes: sample time, retarget at and time, push time
+    prime();
+    let last = 1.55;
+    for (let j = 0; j < PERIOD; ++j) {
+      const kind = j % KINDS, p = pts[j + 2]!, q = alt[j + 2]!, c = s.readyUntil();
+      tps[j] = last + 1.3;
+      if (kind === 2) { // push, then retarget inside the segment that became final
+        ok(timed ? s.push(p, tps[j]!) : s.push(p));
+        ts[j] = ats[j] = s.readyUntil() - 0.6 * (s.readyUntil() - c);
+        trs[j] = ats[j]! + 0.9;
+        ok(s.sample(ts[j]!, k));
+        ok(timed ? s.retarget(q, ats[j]!, trs[j]!) : s.retarget(q, ats[j]!));
+        last = Math.max(tps[j]!, trs[j]!);
+        continue;
+      }
+      ts[j] = ats[j] = kind === 1 || kind === 3 ? c + 0.45 : c > 1 ? c - 0.1 : c; // late ones: into the tail
+      trs[j] = ats[j]! + 0.9;
+      if (kind === 3) tps[j] = Math.max(last, trs[j]!) + 1.3;
+      ok(s.sample(ts[j]!, k));
+      if (kind === 3) ok(timed ? s.retarget(q, ats[j]!, trs[j]!) : s.retarget(q, ats[j]!));
+      ok(timed ? s.push(p, tps[j]!) : s.push(p));
+      if (kind === 4) ok(s.finish());
+      last = tps[j]!;
+    }
+    expect(bad, 'calls rejected while recording the schedule').toBe(0);
+    const T = boxed(ts), A = boxed(ats), R = boxed(trs), P = boxed(tps);
+    const run = (n: number): void => { // n steps, about 2.6 calls each; no closure, no array is made
+      for (let i = 0; i < n; ++i) {
+        const j = i % PERIOD, kind = j % KINDS, p = pts[j + 2]!, q = alt[j + 2]!;
+        if (j === 0) {
+          s.reset();
+          if ((timed ? s.push(pts[0]!, 0.25) : s.push(pts[0]!)) !== Status.ok) ++bad;
+          if ((timed ? s.push(pts[1]!, 1.55) : s.push(pts[1]!)) !== Status.ok) ++bad;
+        }
+        if (kind === 2 && (timed ? s.push(p, P[j]!) : s.push(p)) !== Status.ok) ++bad;
+        if (s.sample(T[j]!, k) !== Status.ok) ++bad;
+        if ((kind === 2 || kind === 3) && (timed ? s.retarget(q, A[j]!, R[j]!) : s.retarget(q, A[j]!)) !== Status.ok) ++bad;
+        if (kind !== 2 && (timed ? s.push(p, P[j]!) : s.push(p)) !== Status.ok) ++bad;
+        if (kind === 4 && s.finish() !== Status.ok) ++bad;
+      }
+    };
+    const gcs: number[] = [];
+    const obs = new PerformanceObserver((list) => { for (const e of list.getEntries()) gcs.push(e.startTime); });
+    obs.observe({ entryTypes: ['gc'] });
+    run(150000); // warm up: let the JIT compile
+    await new Promise((r) => setTimeout(r, 50));
+    gcs.length = 0;
+    const t0 = performance.now();
+    run(400000); // over 1e6 calls: every kind of step 80000 times, 1.3 MB if each boxed one double
+    const t1 = performance.now();
+    await new Promise((r) => setTimeout(r, 50));
+    obs.disconnect();
+    expect(bad, 'calls rejected while replaying: the replay must take the paths it recorded').toBe(0);
+    expect(gcs.filter((t) => t >= t0 && t <= t1).length, `garbage collections during 1e6 calls (${rule}, ${knots})`).toBe(0);
   });
 });
