@@ -8,16 +8,25 @@ export interface ChordDeviation {
   w: number; // local parameter where it is attained
 }
 
-// Component of x perpendicular to d (x itself if d == 0), written into out.
+// Component of x perpendicular to d (x itself if d == 0), written into out: x - (x.u / u.u) u with
+// u = d / max|d_i| and x scaled alike, so that no product overflows or underflows (u.u lies in
+// [1, N]); bounds.hpp. out may be x or d.
 export function perpendicular(x: Point, d: Point, out: Point): Point {
   const N = out.length;
-  const dd = dot(d, d, N);
-  if (!(dd > 0)) {
+  const md = maxAbs(d, N), mx = maxAbs(x, N);
+  if (!(md > 0) || !(mx > 0)) {
     out.set(x);
     return out;
   }
-  const s = dot(x, d, N) / dd;
-  for (let i = 0; i < N; ++i) out[i] = x[i]! - s * d[i]!;
+  const id = 1 / md, ix = 1 / mx;
+  let xu = 0, uu = 0; // dot(xs, u), dot(u, u)
+  for (let i = 0; i < N; ++i) {
+    const u = id * d[i]!;
+    xu += (ix * x[i]!) * u;
+    uu += u * u;
+  }
+  const s = xu / uu;
+  for (let i = 0; i < N; ++i) out[i] = mx * (ix * x[i]! - s * (id * d[i]!));
   return out;
 }
 

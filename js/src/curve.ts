@@ -36,6 +36,7 @@ export class Curve {
   private readonly p_: Float64Array; // sample(): the end point
   private w_ = new Float64Array(0); // sample(): w = i * step, i < wPer_; allocates only when it first sees a larger perSegment
   private wPer_ = 0; // the perSegment that w_ holds
+  private readonly maxPerSegment_: number; // maxPerSegment(), fixed with the segments
 
   // For generators: knots (n values), segments (n - 1), per-segment loop guarantee, tangent rule.
   constructor(knots: Float64Array, segments: HermiteSegment[], loopFree: Uint8Array, rule: TangentRule, dim: number) {
@@ -50,6 +51,10 @@ export class Curve {
     let last = segments.length === 0 ? 0 : segments.length - 1;
     while (last > 0 && segments[last]!.skipped()) --last;
     this.last_ = last;
+    // floor((floor(MAX_SAFE_INTEGER / dim) - 1) / segments): (m per + 1) dim <= MAX_SAFE_INTEGER. Exact:
+    // x % y of integers is exact, and so are x - x % y (a multiple of y below 2^53) and its quotient by y.
+    const m = segments.length, S = Number.MAX_SAFE_INTEGER, values = (S - S % dim) / dim;
+    this.maxPerSegment_ = m === 0 ? 0 : (values - 1 - (values - 1) % m) / m;
   }
 
   size(): number { return this.segments.length; } // number of segments
@@ -76,16 +81,26 @@ export class Curve {
     if (r > this.last_) r = this.last_;
     while (r > 0 && segs[r]!.skipped()) --r; // only before the first segment with h > 0
     out.segment = r;
-    out.w = segs[r]!.skipped() ? 0 : segs[r]!.local(t);
+    // the domain end is w = 1 of the last segment exactly, also where its interval is lost in the
+    // rounding of the knots (k_r + h_r == k_r, docs/math.md)
+    out.w = segs[r]!.skipped() ? 0 : t === this.knots[this.knots.length - 1] ? 1 : segs[r]!.local(t);
     return out;
   }
 
   // Unchecked: the caller guarantees t in the domain; outside it the end polynomials extrapolate.
+  // derivative 0, 1 or 2 (any other gives zero, as derivativeAt); an empty curve gives zero.
   evaluateUnchecked(t: number, derivative = 0, out: Point = new Float64Array(this.dim)): Point {
+    if (this.segments.length === 0) return out.fill(0);
     const loc = this.locate(t, this.loc_);
     return this.segments[loc.segment]!.derivativeAt(loc.w, derivative, out);
   }
   kinematicsUnchecked(t: number, out: Kinematics = makeKinematics(this.dim)): Kinematics {
+    if (this.segments.length === 0) {
+      out.position.fill(0);
+      out.velocity.fill(0);
+      out.acceleration.fill(0);
+      return out;
+    }
     const loc = this.locate(t, this.loc_);
     return this.segments[loc.segment]!.kinematicsAt(loc.w, out);
   }
@@ -128,9 +143,17 @@ export class Curve {
     return out;
   }
 
-  // Number of points sample() writes: perSegment per segment plus the final point.
+  // Number of points sample() writes: perSegment per segment plus the final point, for perSegment
+  // up to maxPerSegment() (beyond it, where the count would not be exact, 0).
   sampleCount(perSegment: number): number {
-    return this.segments.length === 0 ? 0 : this.segments.length * perSegment + 1;
+    return this.segments.length === 0 || perSegment > this.maxPerSegment_ ? 0 : this.segments.length * perSegment + 1;
+  }
+  // The largest perSegment whose output, sampleCount(perSegment) * dim values, is at most
+  // Number.MAX_SAFE_INTEGER, so that every count and index is an exact integer; sample() refuses
+  // more (badParameter). C++ max_per_segment bounds the bytes by PTRDIFF_MAX instead (JavaScript
+  // has no size_t to wrap around; its limit is the exactness of the doubles that count).
+  maxPerSegment(): number {
+    return this.maxPerSegment_;
   }
 
   // The Table 1 workload: per segment the points at w = i / perSegment, i = 0 .. perSegment-1,
@@ -140,7 +163,8 @@ export class Curve {
   trySample(perSegment: number, out: Float64Array, derivative = 0): Status {
     const segs = this.segments, N = this.dim;
     if (segs.length === 0) return Status.tooFewPoints;
-    if (!(Number.isInteger(perSegment) && perSegment > 0) || !validDerivative(derivative)) return Status.badParameter;
+    if (!(Number.isInteger(perSegment) && perSegment > 0) || perSegment > this.maxPerSegment_ || !validDerivative(derivative))
+      return Status.badParameter;
     if (!(out instanceof Float64Array) || out.length < this.sampleCount(perSegment) * N) return Status.sizeMismatch;
     // the end point first, so that no code runs for the first time after the segments (see SAMPLE_RUN)
     const lastSeg = segs[this.last_]!;
@@ -151,7 +175,7 @@ export class Curve {
     // the segments in runs of about SAMPLE_RUN points, one call of sampleSegments each
     const run = Math.max(1, Math.floor(SAMPLE_RUN / perSegment));
     for (let r = 0; r < segs.length; r += run)
-      sampleSegments(segs, r, Math.min(r + run, segs.length), perSegment, derivative, wt, k, out);
+      sampleSegments(this, r, Math.min(r + run, segs.length), perSegment, derivative, wt, k, out);
     return Status.ok;
   }
   // The same, throwing; allocates `out` only when it is not given (and the table as trySample).
@@ -159,6 +183,7 @@ export class Curve {
     if (this.segments.length === 0) throw new InvalidInput(Status.tooFewPoints, 'threepoint: the curve is empty');
     if (!(Number.isInteger(perSegment) && perSegment > 0))
       throw new InvalidInput(Status.badParameter, `threepoint: perSegment must be a positive integer, got ${perSegment}`);
+    this.checkPerSegment(perSegment);
     if (!validDerivative(derivative))
       throw new InvalidInput(Status.badParameter, `threepoint: derivative must be 0, 1 or 2, got ${derivative}`);
     const need = this.sampleCount(perSegment) * this.dim;
@@ -174,7 +199,7 @@ export class Curve {
   trySampleParameters(perSegment: number, out: Float64Array): Status {
     const segs = this.segments;
     if (segs.length === 0) return Status.tooFewPoints;
-    if (!(Number.isInteger(perSegment) && perSegment > 0)) return Status.badParameter;
+    if (!(Number.isInteger(perSegment) && perSegment > 0) || perSegment > this.maxPerSegment_) return Status.badParameter;
     if (!(out instanceof Float64Array) || out.length < this.sampleCount(perSegment)) return Status.sizeMismatch;
     const step = 1 / perSegment;
     let k = 0;
@@ -188,6 +213,7 @@ export class Curve {
     if (this.segments.length === 0) throw new InvalidInput(Status.tooFewPoints, 'threepoint: the curve is empty');
     if (!(Number.isInteger(perSegment) && perSegment > 0))
       throw new InvalidInput(Status.badParameter, `threepoint: perSegment must be a positive integer, got ${perSegment}`);
+    this.checkPerSegment(perSegment);
     const need = this.sampleCount(perSegment);
     const buf = out ?? new Float64Array(need);
     const s = this.trySampleParameters(perSegment, buf);
@@ -199,6 +225,7 @@ export class Curve {
   // Distance of F(t) from the chord line of the segment t belongs to (docs/math.md sect. 2).
   // Unchecked like evaluateUnchecked: outside the domain the end segments extrapolate.
   chordDistanceAt(t: number): number {
+    if (this.segments.length === 0) return 0;
     const loc = this.locate(t, this.loc_);
     return segmentChordDistance(this.segments[loc.segment]!, loc.w);
   }
@@ -222,6 +249,13 @@ export class Curve {
     return this.loopFree_[r] !== 0;
   }
 
+  // sample() and sampleParameters(): a perSegment beyond maxPerSegment() throws (badParameter).
+  private checkPerSegment(perSegment: number): void {
+    if (perSegment > this.maxPerSegment_)
+      throw new InvalidInput(Status.badParameter, `threepoint: perSegment must be at most ${this.maxPerSegment_} for ${this.segments.length} ` +
+        `segments (beyond it sampleCount(perSegment) * dim exceeds Number.MAX_SAFE_INTEGER), got ${perSegment}`);
+  }
+
   // The w of sample(): w_[i] = i * step with step = 1 / perSegment, exactly as the C++ computes
   // them; filled again only when perSegment changes, reallocated only when it grows.
   private wTable(perSegment: number): Float64Array {
@@ -243,17 +277,23 @@ export class Curve {
 // and the function itself stayed unoptimized, so the tier that ran depended on timing.
 const SAMPLE_RUN = 4096;
 
-// Segments r0 .. r1-1 of trySample (C++: sample_segment): per segment the Horner coefficients of
-// the derivative, then the points at w = wt[i], i < perSegment. Its arguments are objects and small
-// integers: no double is passed to the call, which could box it.
-function sampleSegments(segs: readonly HermiteSegment[], r0: number, r1: number, perSegment: number, derivative: number,
+// Segments r0 .. r1-1 of trySample (C++: row_polynomial, then rows_horner): per segment the Horner
+// coefficients of the derivative, then the points at w = wt[i], i < perSegment. Its arguments are
+// objects and small integers: no double is passed to the call, which could box it.
+function sampleSegments(cv: Curve, r0: number, r1: number, perSegment: number, derivative: number,
   wt: Float64Array, scratch: Float64Array, out: Float64Array): void {
-  const N = scratch.length >> 2;
+  const N = scratch.length >> 2, segs = cv.segments;
   for (let r = r0; r < r1; ++r) {
     const sg = segs[r]!, c = sg.c, ih = sg.invH, offset = r * perSegment * N;
     // the coefficients of F itself are the segment's own
     const k = derivative === 0 ? c : scratch;
-    if (derivative === 1) {
+    if (derivative > 0 && sg.skipped()) {
+      // A skipped segment's rows all lie at its knot, so they are the value evaluate() gives there:
+      // its position, and the derivatives of the segment locate() picks (docs/math.md, "zero-length
+      // segments"): the constant polynomial of that value
+      cv.evaluateUnchecked(sg.t0, derivative, k);
+      for (let j = N; j < 4 * N; ++j) k[j] = 0;
+    } else if (derivative === 1) {
       for (let j = 0; j < N; ++j) {
         k[j] = c[N + j]! * ih; k[N + j] = 2 * c[2 * N + j]! * ih; k[2 * N + j] = 3 * c[3 * N + j]! * ih; k[3 * N + j] = 0;
       }

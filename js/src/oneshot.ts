@@ -144,7 +144,7 @@ function catmullRomWeighted(p0: PointLike, s: Scratch, N: number, a0: number, a1
 // The knot intervals s from the scaled norms, and eq. (9) with q = D / s multiplied out:
 // (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2).
 function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: number, beta: number, out: Point): Point {
-  const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
+  let s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
   if (!(s1 > 0)) { // a skipped segment
     for (let i = 0; i < N; ++i) out[i] = p0[i]!;
     return out;
@@ -159,6 +159,11 @@ function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: num
       s.b[i] = s1 * s.b[i]!;
     }
     return hermitePoint(p0, s.d, s.a, s.b, w, out);
+  }
+  if (!(s0 + s1 <= Number.MAX_VALUE && s1 + s2 <= Number.MAX_VALUE)) { // eq. (9)'s weights are of degree 0 in s: halve them all
+    s0 *= 0.5;
+    s1 *= 0.5;
+    s2 *= 0.5;
   }
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
   // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge

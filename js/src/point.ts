@@ -91,6 +91,10 @@ export function normTo(a: PointLike, dim: number, out: NumberOut): NumberOut {
     out.value = Math.sqrt(s2);
     return out;
   }
+  if (s2 !== s2) { // a NaN coordinate (maxAbs would pass over it)
+    out.value = s2;
+    return out;
+  }
   let m = 0; // maxAbs(a, dim)
   for (let i = 0; i < dim; ++i) {
     const x = a[i]! < 0 ? -a[i]! : a[i]!;

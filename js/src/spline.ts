@@ -176,6 +176,8 @@ export function buildParts(g: Spline): CurveParts {
     }
     // eq. (8) as corrected by ERRATA A1: cumulative knots; times are the knots themselves
     knots[j + 1] = pr === 'times' ? values[j + 1]! : knots[j]! + h[j]!;
+    if (!Number.isFinite(knots[j + 1]!))
+      fail(Status.badParameter, `the knots overflow at P[${j + 1}] (the sum of the knot intervals is not finite); scale the points`);
     quot.push(makeQuotient(d, h[j]!, chordQuotient(N)));
   }
   // Tangent per knot, looking through skipped segments (docs/math.md, "zero-length segments").
@@ -231,7 +233,7 @@ function guaranteesNoLoop(j: number, h: Float64Array, prev: number, next: number
     // ERRATA B2 (uniform, lambda = alpha of the segment's own chord), B3 / D (lambda = 1)
     if (pr !== 'uniform') return true;
     const lambda = value(j);
-    return lambda >= 0 && lambda < 4;
+    return lambda < 4; // B2: 0 <= alpha < 4 loop-free, alpha < 0 no loop inside [0, 1] either
   }
   // CR: centripetal only (Yuksel, Schaefer & Keyser 2011), ends extended
   const m = h.length;
@@ -258,7 +260,8 @@ function validate(pr: KnotRule, values: Float64Array, perSegment: boolean, P: Fl
   for (let i = 0; i < nv; ++i) {
     const x = values[i]!;
     if (!Number.isFinite(x)) fail(Status.notFinite, `${name}[${i}] is not finite`);
-    if (pr === 'power' && x < 0) fail(Status.badParameter, `beta[${i}] must be >= 0, got ${x}`);
+    // the value as String(x) prints it (spline.hpp: %.9g), readable also when tiny (-1e-9)
+    if (pr === 'power' && x < 0) fail(Status.badParameter, `beta[${i}] must be >= 0, got ${String(x)}`);
     if (pr === 'times' && i > 0 && !(x > values[i - 1]!))
       fail(Status.notIncreasing, `times: must increase strictly, but times[${i}] <= times[${i - 1}]`);
   }

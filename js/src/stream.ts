@@ -556,9 +556,15 @@ export class Stream {
     return out;
   }
   // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent (ERRATA C).
+  // The weights are of degree 0 in h, so where h_{j-1} + h_j would overflow both are halved first.
   private catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, out: Point): Point {
-    const c = this.scale_, inv = 1 / (prev.h + next.h);
-    for (let i = 0; i < out.length; ++i) out[i] = c * (next.h * prev.q[i]! + prev.h * next.q[i]!) * inv;
+    let hp = prev.h, hn = next.h;
+    if (!(hp + hn <= Number.MAX_VALUE)) {
+      hp *= 0.5;
+      hn *= 0.5;
+    }
+    const c = this.scale_, inv = 1 / (hp + hn);
+    for (let i = 0; i < out.length; ++i) out[i] = c * (hn * prev.q[i]! + hp * next.q[i]!) * inv;
     return out;
   }
   // knotTangent: the tangent at a knot from its two sides, the end conditions where a side is missing.

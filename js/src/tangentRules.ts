@@ -97,9 +97,15 @@ export function threePointTangent(prev: ChordQuotient, c: number, out: Point): P
 
 // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent
 // (ERRATA C). Uniform h gives c (q_{j-1} + q_j) / 2 = alpha D_{r+1,r-1} with c = 2 alpha (eq. 3).
+// The weights are of degree 0 in h, so where h_{j-1} + h_j would overflow both are halved first.
 export function catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, c: number, out: Point): Point {
-  const inv = 1 / (prev.h + next.h);
-  for (let i = 0; i < out.length; ++i) out[i] = c * (next.h * prev.q[i]! + prev.h * next.q[i]!) * inv;
+  let hp = prev.h, hn = next.h;
+  if (!(hp + hn <= Number.MAX_VALUE)) {
+    hp *= 0.5;
+    hn *= 0.5;
+  }
+  const inv = 1 / (hp + hn);
+  for (let i = 0; i < out.length; ++i) out[i] = c * (hn * prev.q[i]! + hp * next.q[i]!) * inv;
   return out;
 }
 

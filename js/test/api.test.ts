@@ -5,7 +5,7 @@ import { createRequire } from 'node:module';
 import { describe, expect, it } from 'vitest';
 import {
   CatmullRomSpline, Curve, DBL_MIN, InvalidInput, Parameterization, Spline, Status, Stream, ThreePointSpline, catmullRomAt,
-  catmullRomRecursiveAt, makeKinematics, threePointAt, threePointRecursiveAt, version,
+  catmullRomRecursiveAt, makeKinematics, norm, perpendicular, threePointAt, threePointRecursiveAt, version,
 } from '../src/index.js';
 import { distInf, maxAbsOf, randomPoint, rng, seed, count } from './helpers.js';
 
@@ -77,6 +77,8 @@ describe('bad input throws InvalidInput naming the argument', () => {
     ['a bad end kind', () => new CatmullRomSpline(pts, { end: { kind: 'free' as never } }), Status.badParameter, /end: kind/],
     ['a missing tangent', () => new CatmullRomSpline(pts, { start: { kind: 'tangent' } }), Status.sizeMismatch, /start\.tangent/],
     ['a NaN time', () => new ThreePointSpline(pts, { times: [0, 1, NaN, 3, 4] }), Status.notFinite, /times\[2\]/],
+    // spline.hpp prints the value with %.9g (-1e-09); String(x) is as readable (not -0.000000)
+    ['a tiny negative beta', () => new ThreePointSpline(pts, { beta: -1e-9 }), Status.badParameter, /beta\[0\] must be >= 0, got -1e-9$/],
   ])('%s', (_, f, code, message) => {
     const e = thrown(f);
     expect(e).toBeInstanceOf(InvalidInput);
@@ -440,6 +442,144 @@ describe('sampleParameters, kinematicsClamped, chordDistanceAt, clamp (curve.hpp
     const tps = new ThreePointSpline(pts);
     for (let r = 0; r < tps.size(); ++r)
       expect(tps.chordDistanceAt(tps.knots[r]! + 1 / 3)).toBeCloseTo(tps.chordDeviation(r).distance, 14);
+  });
+});
+
+// As tests/cpp/test_api.cpp's SampleRefusesAnOutputBeyondTheAddressSpace. JavaScript has no size_t
+// to wrap around; the bound is instead the largest perSegment whose output, sampleCount * dim
+// values, is a safe integer (checked here in exact BigInt arithmetic).
+describe('maxPerSegment: sample() refuses an output beyond Number.MAX_SAFE_INTEGER values (curve.hpp max_per_segment)', () => {
+  it('is the largest perSegment with sampleCount(perSegment) * dim <= MAX_SAFE_INTEGER; beyond it sampleCount is 0 and sample refuses', () => {
+    const S = BigInt(Number.MAX_SAFE_INTEGER);
+    for (const dim of [1, 2, 3, 7])
+      for (const n of [2, 5, 12]) {
+        const data = Float64Array.from({ length: n * dim }, (_, i) => Math.sin(1.3 * i) * (1 + i));
+        const c = new CatmullRomSpline({ data, dim }, { beta: 0.5 });
+        const m = BigInt(c.size()), top = c.maxPerSegment(), where = `dim ${dim} n ${n}`;
+        expect(Number.isSafeInteger(top), where).toBe(true);
+        expect((m * BigInt(top) + 1n) * BigInt(dim) <= S, where).toBe(true);
+        expect((m * BigInt(top + 1) + 1n) * BigInt(dim) > S, where).toBe(true);
+        expect(c.sampleCount(top), where).toBe(c.size() * top + 1);
+        for (const per of [top + 1, 2 ** 53, 1e300, Number.MAX_VALUE]) {
+          const buf = new Float64Array(64);
+          expect(c.sampleCount(per), `${where} per ${per}`).toBe(0);
+          expect(c.trySample(per, buf), `${where} per ${per}`).toBe(Status.badParameter);
+          expect(c.trySampleParameters(per, buf), `${where} per ${per}`).toBe(Status.badParameter);
+          expect(thrown(() => c.sample(per, buf)).code).toBe(Status.badParameter);
+          expect(thrown(() => c.sample(per)).message).toMatch(/perSegment must be at most \d+ for \d+ segments/);
+          expect(thrown(() => c.sampleParameters(per, buf)).code).toBe(Status.badParameter);
+          expect(thrown(() => c.sampleParameters(per)).code).toBe(Status.badParameter);
+        }
+      }
+    expect(new Curve(new Float64Array(0), [], new Uint8Array(0), 'threePoint', 2).maxPerSegment()).toBe(0);
+  });
+});
+
+// The fixes of tests/cpp/test_api.cpp (commit 065913b), one block per C++ test.
+describe('extreme scales, repeated points, the domain end, an empty curve (test_api.cpp)', () => {
+  // ChordDeviationAtExtremeScales: uniform knots make the curve affine invariant, so the chord
+  // deviation scales with the points, also where the squares of the chord overflow or underflow.
+  it('the chord deviation scales with the points at 1e-170 ... 1e300 (bounds.hpp perpendicular)', () => {
+    const base = [[0, 0], [1, 0], [2, 1], [3, 1], [3, 3]];
+    for (const rule of ['threePoint', 'catmullRom'] as const) {
+      let ref: number[] = [];
+      for (const s of [1, 1e-170, 1e-100, 1e100, 1e160, 1e300]) {
+        const p = base.map((q) => q.map((v) => s * v));
+        const c = rule === 'threePoint' ? new ThreePointSpline(p, { alpha: 1 }) : new CatmullRomSpline(p, { alpha: 0.5 });
+        const got: number[] = [];
+        for (let r = 0; r < c.size(); ++r) got.push(c.chordDeviation(r).distance / s);
+        for (let t = 0; t <= c.domainEnd(); t += 0.25) got.push(c.chordDistanceAt(t) / s);
+        if (ref.length === 0) ref = got;
+        expect(got.length).toBe(ref.length);
+        for (let i = 0; i < got.length; ++i)
+          expect(Math.abs(got[i]! - ref[i]!), `${rule} scale ${s} value ${i}: ${got[i]} vs ${ref[i]}`).toBeLessThanOrEqual(8 * Number.EPSILON);
+      }
+      expect(ref[1]).toBeGreaterThan(0.03); // a real deviation, not the zero a NaN chord used to give
+    }
+    // the component of (1, 1) s perpendicular to (1, 0) s is (0, 1) s, exactly
+    for (const s of [1e-170, 1e200, 1e300])
+      expect(Array.from(perpendicular(Float64Array.of(s, s), Float64Array.of(s, 0), new Float64Array(2)))).toEqual([0, s]);
+  });
+  it('norm of a point with a NaN coordinate is NaN (point.hpp)', () => {
+    expect(norm([NaN, 0], 2)).toBeNaN();
+    expect(norm([NaN, NaN], 2)).toBeNaN();
+    expect(norm([1e200, NaN], 2)).toBeNaN();
+    expect(norm([0, NaN, 1e-300], 3)).toBeNaN();
+    expect(Math.abs(norm([3e200, 4e200], 2) - 5e200)).toBeLessThanOrEqual(2e185); // the scaled path: within 2 ulp
+  });
+  // KnotsThatOverflowAreRefused: 35 * 5e306 = 1.75e308 < DBL_MAX < 36 * 5e306, so k_36 overflows.
+  it('knots whose running sum overflows are refused (spline.hpp)', () => {
+    const P = Array.from({ length: 50 }, (_, i) => [i % 2 ? 5e306 : 0, 0]);
+    for (const rule of ['threePoint', 'catmullRom'] as const) {
+      const e = thrown(() => new Spline(P, rule, Parameterization.power(1)).build());
+      expect(e.code).toBe(Status.badParameter);
+      expect(e.message).toBe('threepoint: the knots overflow at P[36] (the sum of the knot intervals is not finite); scale the points');
+    }
+    const Q = P.slice(0, 30); // 29 intervals of 5e306: 1.45e308, within range
+    const c = new Spline(Q, 'catmullRom', Parameterization.power(1)).build();
+    expect(Number.isFinite(c.domainEnd())).toBe(true);
+    expect(distInf(c.evaluateClamped(c.domainEnd()), Q[29]!)).toBeLessThanOrEqual(1e-15 * 5e306);
+  });
+  // CatmullRomTangentWhereTheIntervalsSumOverInfinity: eq. (9)'s weights h_j / (h_{j-1} + h_j) are of
+  // degree 0 in h, so the tangent at scale T is the one at scale 1 over T (similarity invariance).
+  it('the CR tangent where h_{j-1} + h_j overflows, and the one-shot three-interval form (tangent_rules.hpp, oneshot.hpp)', () => {
+    for (const T of [1, 1e300, 1e308]) {
+      const c = new CatmullRomSpline([[0], [1], [3]], { times: [-T, 0, T] });
+      expect(Math.abs(c.evaluate(0, 1)[0]! * T - 1.5), `T ${T}`).toBeLessThanOrEqual(1e-14); // (1/T + 2/T) / 2
+    }
+    // beta 2 and chords near 1e154: the intervals s = |D|^2 sum over DBL_MAX (the general form)
+    const base = [[0, 0], [1, 0], [1.2, 0.7], [2, 1]];
+    for (const s of [1e150, 1.1e154]) {
+      const p = base.map((q) => q.map((v) => s * v));
+      for (let i = 0; i <= 8; ++i) {
+        const w = i / 8;
+        const a = catmullRomRecursiveAt(base[0]!, base[1]!, base[2]!, base[3]!, w, 2);
+        const b = catmullRomRecursiveAt(p[0]!, p[1]!, p[2]!, p[3]!, w, 2);
+        expect(distInf(b.map((x) => x / s), a), `scale ${s} w ${w}`).toBeLessThanOrEqual(1e-14);
+      }
+    }
+  });
+  // SampleRowsAreEvaluations: every row sample() writes is what evaluate() gives at that row's
+  // parameter, also the rows of a skipped segment (a repeated point).
+  it('sample() rows are evaluations, also those of skipped segments (curve.hpp row_polynomial)', () => {
+    const dup = [[0, 0], [2, 0], [2, 1], [0, 3], [-1, 1]];
+    dup.splice(2, 0, dup[2]!); // interior
+    dup.unshift(dup[0]!); // leading
+    dup.push(dup[dup.length - 1]!); // trailing
+    for (const rule of ['threePoint', 'catmullRom'] as const)
+      for (const beta of [0.5, 1]) {
+        const c = new Spline(dup, rule, Parameterization.power(beta)).build();
+        const per = 4, rows = c.sampleCount(per), t = c.sampleParameters(per);
+        for (let d = 0; d <= 2; ++d) {
+          const out = c.sample(per, new Float64Array(rows * 2), d);
+          for (let i = 0; i < rows; ++i) {
+            const want = c.evaluate(t[i]!, d);
+            expect(distInf(out.subarray(2 * i, 2 * i + 2), want), `${rule} beta ${beta} row ${i} derivative ${d}`)
+              .toBeLessThanOrEqual(1e-12 * (1 + maxAbsOf(want)));
+          }
+        }
+      }
+  });
+  // DomainEndIsTheLastPoint: 2e17 + 1 == 2e17, so the last interval is lost in the knots.
+  it('the domain end is the last point, also where the last interval is lost in the rounding of the knots (curve.hpp locate)', () => {
+    const P = [[0, 0], [1e17, 0], [0, 0], [0, 1], [0, 2]];
+    const c = new ThreePointSpline(P, { beta: 1 });
+    expect(c.knots[3]).toBe(c.knots[4]);
+    expect(Array.from(c.evaluate(c.domainEnd()))).toEqual([0, 2]);
+    expect(Array.from(c.evaluateClamped(1e300))).toEqual([0, 2]);
+    expect(c.locate(c.domainEnd()).w).toBe(1);
+  });
+  // AnEmptyCurveGivesZeroNotACrash: Curve's constructor is public, so a curve can be empty.
+  it('an empty curve gives zero, not a TypeError (curve.hpp)', () => {
+    const c = new Curve(new Float64Array(0), [], new Uint8Array(0), 'threePoint', 2);
+    expect(Array.from(c.evaluateClamped(0))).toEqual([0, 0]);
+    expect(Array.from(c.evaluateUnchecked(1, 1, Float64Array.of(7, 7)))).toEqual([0, 0]);
+    expect(Array.from(c.kinematicsClamped(0).position)).toEqual([0, 0]);
+    const k = makeKinematics(2);
+    k.velocity.fill(7);
+    expect(Array.from(c.kinematicsUnchecked(0, k).velocity)).toEqual([0, 0]);
+    expect(c.chordDistanceAt(0)).toBe(0);
+    expect(c.tryEvaluate(0, 0, new Float64Array(2))).toBe(Status.tooFewPoints);
   });
 });
 

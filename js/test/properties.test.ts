@@ -4,8 +4,8 @@
 // Mirrors tests/cpp/test_properties.cpp; every expected value is mathematics, not captured output.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { ThreePointSpline, CatmullRomSpline, norm } from '../src/index.js';
-import { build, configs, distInf, fcParams, maxAbsOf, pointsAndTimes, segScale } from './helpers.js';
+import { ThreePointSpline, CatmullRomSpline, norm, type HermiteSegment } from '../src/index.js';
+import { build, configs, count, distInf, fcParams, maxAbsOf, pointsAndTimes, randomPoint, rng, seed, segScale } from './helpers.js';
 
 describe.each(configs)('$name', (c) => {
   it('interpolates every control point and is C1 at every join (also across repeated points)', () => {
@@ -137,7 +137,46 @@ describe.each(configs)('$name', (c) => {
   });
 });
 
+// Does a 2-D segment cross itself? Polyline of M pieces, any two non-adjacent pieces that cross
+// properly (as test_properties.cpp's self_intersects).
+function selfIntersects(s: HermiteSegment, M = 600): boolean {
+  const q: Float64Array[] = [];
+  for (let i = 0; i <= M; ++i) q.push(s.positionAt(i / M));
+  const orient = (a: Float64Array, b: Float64Array, c: Float64Array): number =>
+    (b[0]! - a[0]!) * (c[1]! - a[1]!) - (b[1]! - a[1]!) * (c[0]! - a[0]!);
+  for (let i = 0; i < M; ++i)
+    for (let j = i + 2; j < M; ++j) {
+      const o1 = orient(q[i]!, q[i + 1]!, q[j]!), o2 = orient(q[i]!, q[i + 1]!, q[j + 1]!);
+      const o3 = orient(q[j]!, q[j + 1]!, q[i]!), o4 = orient(q[j]!, q[j + 1]!, q[i + 1]!);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return true;
+    }
+  return false;
+}
+
 describe('loops (docs/math.md sect. 3)', () => {
+  // As test_properties.cpp's LoopFreedom (its guaranteed part; the loops of alpha > 4 are the next
+  // test's, at the double point ERRATA B2 gives): where loopFree says so, the polyline never crosses.
+  it('no segment with the guarantee crosses itself: uniform TPS alpha in [-3, 3.9) (ERRATA B2), recursive TPS beta in [0, 3), centripetal CR', () => {
+    const u = rng(seed + 4);
+    for (let it = 0; it < count; ++it) {
+      const pts = Array.from({ length: 6 }, () => randomPoint(u, 2));
+      const alpha = -3 + 6.9 * u(), beta = 3 * u();
+      const guaranteed = [
+        { name: `tps alpha ${alpha}`, c: new ThreePointSpline(pts, { alpha }) },
+        { name: `tps beta ${beta}`, c: new ThreePointSpline(pts, { beta }) },
+        { name: 'centripetal', c: new CatmullRomSpline(pts, { beta: 0.5 }) },
+      ];
+      for (const { name, c } of guaranteed)
+        for (let r = 0; r < c.size(); ++r) {
+          expect(c.loopFree(r), `${name} segment ${r}`).toBe(true);
+          // TPS segment 0 under `extend` lies on its chord (both tangents parallel to it): no loop can
+          // form there, but for alpha > 3 it retraces the line (ERRATA B4), which the polyline would count
+          if (r === 0 && c.rule === 'threePoint') continue;
+          expect(selfIntersects(c.segments[r]!), `${name} segment ${r}`).toBe(false);
+        }
+    }
+  });
+
   // ERRATA B2: in the oblique frame (alpha a(u), b(u)) uniform TPS has the double point
   // u1 + u2 = (alpha-2)/(alpha-1), u1 u2 = 1/(alpha-1)^2 for alpha > 4, on non-collinear data.
   it('uniform TPS with alpha > 4 crosses itself exactly where ERRATA B2 says, and has no guarantee', () => {
@@ -156,10 +195,10 @@ describe('loops (docs/math.md sect. 3)', () => {
     }), fcParams);
   });
 
-  it('the guarantee: uniform TPS for 0 <= alpha < 4, recursive TPS always, CR only centripetal', () => {
+  it('the guarantee: uniform TPS for alpha < 4 (ERRATA B2, also alpha < 0), recursive TPS always, CR only centripetal', () => {
     const pts = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]];
-    for (const alpha of [0, 1, 3, 3.99]) expect(new ThreePointSpline(pts, { alpha }).loopFree(1)).toBe(true);
-    for (const alpha of [4, 4.5, -0.5]) expect(new ThreePointSpline(pts, { alpha }).loopFree(1)).toBe(false);
+    for (const alpha of [-3, -0.5, 0, 1, 3, 3.99]) expect(new ThreePointSpline(pts, { alpha }).loopFree(1)).toBe(true);
+    for (const alpha of [4, 4.5]) expect(new ThreePointSpline(pts, { alpha }).loopFree(1)).toBe(false);
     for (const beta of [0, 0.3, 1, 2]) expect(new ThreePointSpline(pts, { beta }).loopFree(2)).toBe(true);
     expect(new ThreePointSpline(pts, { times: [0, 1, 3, 4, 9] }).loopFree(0)).toBe(true);
     expect(new CatmullRomSpline(pts, { beta: 0.5 }).loopFree(2)).toBe(true);

@@ -244,6 +244,37 @@ describe.each(methods)('stream: $name', (m) => {
   });
 });
 
+// As test_stream.cpp's TailScalesWithTheKnots: t -> S t with the points unchanged is the same
+// motion in slower time, so the tail at the same fraction of its horizon is at the same position for
+// every S (uniform knots: the horizon is timeScale). At S = 1e200, tau^2 overflowed.
+describe('stream: huge knots (test_stream.cpp TailScalesWithTheKnots; tangent_rules.hpp)', () => {
+  it.each(methods.filter((m) => m.knots === 'uniform'))('$name', (m) => {
+    let ref: Float64Array[] = [];
+    for (const scale of [1, 1e100, 1e200, 1e300]) {
+      const s = new Stream(optionsOf(m, { timeScale: scale }));
+      for (let i = 0; i < 4; ++i) expect(s.push([i, i % 2, 1])).toBe(Status.ok);
+      const got: Float64Array[] = [];
+      for (const f of [0, 0.25, 0.5, 0.75, 0.999, 1, 2]) {
+        const k = makeKinematics(3);
+        expect(s.peek(s.readyUntil() + f * scale, k)).toBe(Status.ok);
+        expect(k.position.every(Number.isFinite), `scale ${scale} fraction ${f}`).toBe(true);
+        got.push(k.position);
+      }
+      if (ref.length === 0) ref = got;
+      for (let i = 0; i < got.length; ++i) expect(distInf(got[i]!, ref[i]!), `scale ${scale} ${i}`).toBeLessThanOrEqual(1e-14);
+    }
+  });
+  // tangent_rules.hpp's catmull_rom_tangent, which the C++ stream uses: where h_{j-1} + h_j overflows
+  // both are halved (eq. (9)'s weights are of degree 0 in h), so the tangent is (1/T + 2/T) / 2, not 0
+  it('the CR tangent of times [-T, 0, T] is 1.5 / T also where 2 T overflows', () => {
+    for (const T of [1, 1e300, 1e308]) {
+      const s = new Stream({ dim: 1, rule: 'catmullRom', knots: 'times' });
+      expect([s.push([0], -T), s.push([1], 0), s.push([3], T)]).toEqual([Status.ok, Status.ok, Status.ok]);
+      expect(Math.abs(s.segment(0).velocityAt(1)[0]! * T - 1.5), `T ${T}`).toBeLessThanOrEqual(1e-14);
+    }
+  });
+});
+
 describe('stream: bad input', () => {
   it('returns the C++ statuses and keeps its state', () => {
     const s = new Stream({ dim: 3, knots: 'times' });
@@ -470,6 +501,9 @@ describe('allocation', () => {
     for (let i = 0; i < 20; ++i) s.push([Math.cos(i), Math.sin(i) + 0.1 * i]);
     const cv = new ThreePointSpline(Array.from({ length: 50 }, (_, i) => [Math.cos(i), Math.sin(2 * i)]), { beta: 0.5 });
     const buf = new Float64Array(cv.sampleCount(100) * 2);
+    // repeated points under the power rule: skipped segments, whose rows of derivative 1 and 2 are
+    // evaluations at their knots (curve.hpp row_polynomial)
+    const cr = new ThreePointSpline(Array.from({ length: 50 }, (_, i) => [Math.cos(i >> 1), Math.sin(2 * (i >> 1))]), { beta: 0.5 });
     const out = new Float64Array(2), k = makeKinematics(2);
     const boxed = (f: (i: number) => number): unknown[] => {
       const a: unknown[] = ['tagged elements'];
@@ -485,6 +519,7 @@ describe('allocation', () => {
       'Stream.peek(t, out)': (n) => { for (let i = 0; i < n; ++i) s.peek(ts[i % 997]!, k); },
       'Curve.evaluateUnchecked(t, d, out)': (n) => { for (let i = 0; i < n; ++i) cv.evaluateUnchecked(tc[i % 997]!, i % 3, out); },
       'Curve.sample(100, out, d)': (n) => { for (let i = 0; i < n; i += 100) cv.sample(100, buf, i % 3); },
+      'Curve.sample(100, out, d), every other segment skipped': (n) => { for (let i = 0; i < n; i += 100) cr.sample(100, buf, i % 3); },
     };
     const gcs: number[] = [];
     const obs = new PerformanceObserver((list) => { for (const e of list.getEntries()) gcs.push(e.startTime); });
