@@ -7,7 +7,8 @@ import { NumberOut, allFinite, copy, normTo, sub, type Point, type PointLike } f
 import { HermiteSegment, makeKinematics, type Kinematics } from './segment.js';
 import { InvalidInput, Status } from './status.js';
 import {
-  chordQuotient, copyQuotient, makeQuotientOf, uniformScale,
+  TangentScale, catmullRomTangentOf, chordQuotient, copyQuotient, knotTangentOf, makeQuotientOf, threePointTangentOf,
+  uniformScale,
   type ChordQuotient, type EndCondition, type EndConditionLike, type EndKind, type TangentRule,
 } from './tangentRules.js';
 
@@ -161,7 +162,7 @@ export class Stream {
   // returned from a call it does not inline, and push, retarget and finish are too large for it to
   // inline all their calls. The public calls store their double arguments here first: passed on,
   // even unchanged, V8 may box them again once it has unboxed them for a comparison.
-  private readonly scale_: number; // the tangent scale c: alpha (TPS), 2 alpha (CR) for uniform knots, else 1
+  private readonly tscale_ = new TangentScale(); // c: alpha (TPS), 2 alpha (CR) for uniform knots, else 1
   private time_ = 0; // the data time of the point being pushed, or retargeted to
   private tau_ = 0; // tailAfter(): how far past the anchor
   private upTo_ = 0; // tailPieces(), commitTail(): the knot the tail is recorded up to
@@ -191,7 +192,7 @@ export class Stream {
     this.settings_ = frozen(o);
     const N = (this.N = o.dim);
     const alpha = o.alpha !== undefined ? o.alpha : o.rule === 'threePoint' ? 1 : 0.5;
-    this.scale_ = o.knots === 'uniform' ? uniformScale(o.rule, alpha) : 1;
+    this.tscale_.c = o.knots === 'uniform' ? uniformScale(o.rule, alpha) : 1;
     this.iv_.beta = o.beta;
     const v = (): Float64Array => new Float64Array(N);
     this.pa_ = v(); this.ma_ = v(); this.pp_ = v(); this.in_ = v(); this.d_ = v(); this.di_ = v();
@@ -264,7 +265,7 @@ export class Stream {
   // Position, velocity and acceleration at t (velocity per unit of t). Advances the clock to t
   // if t is later; the clock decides where a late point rejoins (docs/streaming.md).
   // The public calls store t in tq_ (a non-number as NaN, so that the field stays a double) and
-  // pass it on in no argument (see scale_).
+  // pass it on in no argument (see the comment above tscale_).
   sample(t: number, out: Kinematics): Status {
     this.tq_ = typeof t === 'number' ? t : NaN;
     return this.sampleAt(out);
@@ -547,43 +548,10 @@ export class Stream {
     return Number.isFinite(iv.h) && iv.h > 0 ? Status.ok : Status.badParameter;
   }
 
-  // ---- tangents: tangentRules.ts with the stream's rule, end conditions and scale c = scale_,
-  // written out because c is a double (see scale_)
-  // TPS: m_j = c q_{j-1} (eq. 2: alpha D_{r,r-1}; recursive 7.2.1 / eq. 11: D_{r,r-1} / s_{r-1}).
-  private threePointTangent(prev: ChordQuotient, out: Point): Point {
-    const c = this.scale_, q = prev.q;
-    for (let i = 0; i < out.length; ++i) out[i] = c * q[i]!;
-    return out;
-  }
-  // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent (ERRATA C).
-  // The weights are of degree 0 in h, so where h_{j-1} + h_j would overflow both are halved first.
-  private catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, out: Point): Point {
-    let hp = prev.h, hn = next.h;
-    if (!(hp + hn <= Number.MAX_VALUE)) {
-      hp *= 0.5;
-      hn *= 0.5;
-    }
-    const c = this.scale_, inv = 1 / (hp + hn);
-    for (let i = 0; i < out.length; ++i) out[i] = c * (hn * prev.q[i]! + hp * next.q[i]!) * inv;
-    return out;
-  }
-  // knotTangent: the tangent at a knot from its two sides, the end conditions where a side is missing.
+  // ---- tangents: tangentRules.ts with the stream's rule, end conditions and scale (tscale_)
   private knotTangent(prev: ChordQuotient, next: ChordQuotient, out: Point): Point {
     const o = this.opt_;
-    if (!prev.present && !next.present) return out.fill(0); // all points coincide
-    if (!prev.present) {
-      if (o.start.kind === 'zero') return out.fill(0);
-      if (o.start.kind === 'tangent') { out.set(o.start.tangent); return out; }
-      // extend: the virtual previous chord equals the next one
-      return o.rule === 'threePoint' ? this.threePointTangent(next, out) : this.catmullRomTangent(next, next, out);
-    }
-    if (o.rule === 'threePoint') return this.threePointTangent(prev, out);
-    if (!next.present) {
-      if (o.end.kind === 'zero') return out.fill(0);
-      if (o.end.kind === 'tangent') { out.set(o.end.tangent); return out; }
-      return this.catmullRomTangent(prev, prev, out); // extend
-    }
-    return this.catmullRomTangent(prev, next, out);
+    return knotTangentOf(o.rule, prev, next, this.tscale_, o.start, o.end, out);
   }
   // The tail from an anchor with tangent m over the horizon hc_ stays finite (position,
   // acceleration) (C++: the static member tail_ok).
@@ -666,7 +634,7 @@ export class Stream {
     if (s !== Status.ok) return s;
     const seg = this.seg_, m1 = this.m1_;
     if (q.present) {
-      this.threePointTangent(q, m1);
+      threePointTangentOf(q, this.tscale_, m1);
       if (!late && !this.maKnown_) { // the first segment: its start tangent from the start condition
         const m0 = this.knotTangent(this.absent_, q, this.m0_);
         seg.t0 = this.ka_;
@@ -749,7 +717,7 @@ export class Stream {
     }
     const seg = this.seg_, mp = this.m1_;
     if (qp.present) {
-      this.catmullRomTangent(qp, q, mp);
+      catmullRomTangentOf(qp, q, this.tscale_, mp);
       s = this.candidate(late, qp, this.pp_, mp, seg);
       if (s !== Status.ok) return s;
     }
@@ -852,7 +820,7 @@ export class Stream {
     }
     const tps = this.opt_.rule === 'threePoint';
     const seg = this.seg_;
-    const m1 = this.threePointTangent(q, this.m1_);
+    const m1 = threePointTangentOf(q, this.tscale_, this.m1_);
     if (tps && q.present) {
       seg.t0 = at;
       seg.h = q.h; // h = iv.h > 0

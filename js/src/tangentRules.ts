@@ -89,8 +89,16 @@ export function makeQuotientOf(d: PointLike, out: ChordQuotient): ChordQuotient 
   return out;
 }
 
+// The tangent scale c, handed to the tangent functions in an object: V8 boxes (allocates) a double
+// passed to a call it does not inline, and the stream's calls allocate nothing. The forms taking a
+// number below set one shared instance and call these.
+export class TangentScale {
+  c = 1;
+}
+
 // TPS: m_j = c q_{j-1} (eq. 2: alpha D_{r,r-1}; recursive 7.2.1 / eq. 11: D_{r,r-1} / s_{r-1}).
-export function threePointTangent(prev: ChordQuotient, c: number, out: Point): Point {
+export function threePointTangentOf(prev: ChordQuotient, scale: TangentScale, out: Point): Point {
+  const c = scale.c;
   for (let i = 0; i < out.length; ++i) out[i] = c * prev.q[i]!;
   return out;
 }
@@ -98,21 +106,21 @@ export function threePointTangent(prev: ChordQuotient, c: number, out: Point): P
 // CR: m_j = c (h_j q_{j-1} + h_{j-1} q_j) / (h_{j-1} + h_j): eq. (9), the Barry-Goldman tangent
 // (ERRATA C). Uniform h gives c (q_{j-1} + q_j) / 2 = alpha D_{r+1,r-1} with c = 2 alpha (eq. 3).
 // The weights are of degree 0 in h, so where h_{j-1} + h_j would overflow both are halved first.
-export function catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, c: number, out: Point): Point {
+export function catmullRomTangentOf(prev: ChordQuotient, next: ChordQuotient, scale: TangentScale, out: Point): Point {
   let hp = prev.h, hn = next.h;
   if (!(hp + hn <= Number.MAX_VALUE)) {
     hp *= 0.5;
     hn *= 0.5;
   }
-  const inv = 1 / (hp + hn);
+  const c = scale.c, inv = 1 / (hp + hn);
   for (let i = 0; i < out.length; ++i) out[i] = c * (hn * prev.q[i]! + hp * next.q[i]!) * inv;
   return out;
 }
 
 // The tangent at a knot from its two sides, applying the end conditions where a side is missing.
-// `c` is the uniform scale (alpha for TPS, 2 alpha for CR) or 1 for the power and time rules.
-export function knotTangent(
-  rule: TangentRule, prev: ChordQuotient, next: ChordQuotient, c: number,
+// `scale.c` is the uniform scale (alpha for TPS, 2 alpha for CR) or 1 for the power and time rules.
+export function knotTangentOf(
+  rule: TangentRule, prev: ChordQuotient, next: ChordQuotient, scale: TangentScale,
   start: EndCondition, end: EndCondition, out: Point,
 ): Point {
   if (!prev.present && !next.present) return out.fill(0); // all points coincide
@@ -120,15 +128,33 @@ export function knotTangent(
     if (start.kind === 'zero') return out.fill(0);
     if (start.kind === 'tangent') return copyInto(start.tangent, out);
     // extend: the virtual previous chord equals the next one
-    return rule === 'threePoint' ? threePointTangent(next, c, out) : catmullRomTangent(next, next, c, out);
+    return rule === 'threePoint' ? threePointTangentOf(next, scale, out) : catmullRomTangentOf(next, next, scale, out);
   }
-  if (rule === 'threePoint') return threePointTangent(prev, c, out);
+  if (rule === 'threePoint') return threePointTangentOf(prev, scale, out);
   if (!next.present) {
     if (end.kind === 'zero') return out.fill(0);
     if (end.kind === 'tangent') return copyInto(end.tangent, out);
-    return catmullRomTangent(prev, prev, c, out); // extend
+    return catmullRomTangentOf(prev, prev, scale, out); // extend
   }
-  return catmullRomTangent(prev, next, c, out);
+  return catmullRomTangentOf(prev, next, scale, out);
+}
+
+// The same with c as a number (the C++ signatures).
+const shared = new TangentScale();
+export function threePointTangent(prev: ChordQuotient, c: number, out: Point): Point {
+  shared.c = c;
+  return threePointTangentOf(prev, shared, out);
+}
+export function catmullRomTangent(prev: ChordQuotient, next: ChordQuotient, c: number, out: Point): Point {
+  shared.c = c;
+  return catmullRomTangentOf(prev, next, shared, out);
+}
+export function knotTangent(
+  rule: TangentRule, prev: ChordQuotient, next: ChordQuotient, c: number,
+  start: EndCondition, end: EndCondition, out: Point,
+): Point {
+  shared.c = c;
+  return knotTangentOf(rule, prev, next, shared, start, end, out);
 }
 
 function copyInto(a: Point, out: Point): Point {
