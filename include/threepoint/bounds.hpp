@@ -17,12 +17,17 @@ struct chord_deviation {
 namespace detail {
 
 // Component of x perpendicular to d (x itself if d == 0): x - (x.u / u.u) u with u = d / max|d_i|
-// and x scaled alike, so that no product overflows or underflows (u.u lies in [1, N]).
+// and x scaled alike, so that no product overflows or underflows (u.u lies in [1, N]). Divided,
+// not multiplied by a reciprocal, which would overflow for a subnormal maximum.
 template <class T, int N>
 point<T, N> perpendicular(const point<T, N>& x, const point<T, N>& d) noexcept {
   const T md = max_abs(d), mx = max_abs(x);
   if (!(md > 0) || !(mx > 0)) return x;
-  const point<T, N> u = (T(1) / md) * d, xs = (T(1) / mx) * x;
+  point<T, N> u{}, xs{};
+  for (int i = 0; i < N; ++i) {
+    u.v[i] = d.v[i] / md;
+    xs.v[i] = x.v[i] / mx;
+  }
   return mx * (xs - (dot(xs, u) / dot(u, u)) * u);
 }
 
@@ -80,10 +85,15 @@ chord_deviation<T> max_chord_deviation(const hermite_segment<T, N>& s) noexcept 
   const point<T, N> d = s.chord();
   const point<T, N> a = detail::perpendicular(s.start_tangent_w(), d);
   const point<T, N> b = detail::perpendicular(s.end_tangent_w(), d);
-  // Scale A and B to unit size first, so that the squares neither overflow nor underflow.
+  // Scale A and B to unit size first, so that the squares neither overflow nor underflow
+  // (divided: the reciprocal of a subnormal scale overflows).
   const T scale = max_abs(a) > max_abs(b) ? max_abs(a) : max_abs(b);
   if (!(scale > 0)) return best;
-  const point<T, N> as = (T(1) / scale) * a, bs = (T(1) / scale) * b;
+  point<T, N> as{}, bs{};
+  for (int i = 0; i < N; ++i) {
+    as.v[i] = a.v[i] / scale;
+    bs.v[i] = b.v[i] / scale;
+  }
   const T aa = dot(as, as), ab = dot(as, bs), bb = dot(bs, bs);
   const T g0 = aa, g1 = -T(2) * (aa + ab), g2 = aa + T(2) * ab + bb;
   const T k[4] = {T(2) * g0, T(3) * g1 - T(4) * g0, T(4) * g2 - T(5) * g1, -T(6) * g2};

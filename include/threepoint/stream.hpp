@@ -294,22 +294,24 @@ class stream {
 
   // ---- knots --------------------------------------------------------------------------------
   // Parameter length of the segment from `from` (at knot k_from) to p, whose data time is `time`.
+  // The knot it ends at, k_from + h, must be finite too (as the curve's knots, spline.hpp).
   status interval(const point_type& from, T k_from, T data_from, const point_type& p, T time, T& h) const noexcept {
+    status s = status::ok;
     if (opt_.knots == knot_rule::uniform) {
       h = opt_.time_scale;  // sect. 2: one unit per segment
-      return status::ok;
-    }
-    if (opt_.knots == knot_rule::power) {  // eq. (7)
-      const status s = power_interval(p - from, opt_.beta, h);
+    } else if (opt_.knots == knot_rule::power) {  // eq. (7)
+      s = power_interval(p - from, opt_.beta, h);
       h *= opt_.time_scale;
-      return s != status::ok ? s : std::isfinite(h) ? status::ok : status::bad_parameter;
+    } else {
+      // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
+      // less than catch_up of the data interval
+      h = time - k_from;
+      const T floor = opt_.catch_up * (time - data_from);
+      if (!(h >= floor)) h = floor;
+      if (!(h > 0)) s = status::bad_parameter;
     }
-    // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
-    // less than catch_up of the data interval
-    h = time - k_from;
-    const T floor = opt_.catch_up * (time - data_from);
-    if (!(h >= floor)) h = floor;
-    return std::isfinite(h) && h > 0 ? status::ok : status::bad_parameter;
+    if (s == status::ok && !(std::isfinite(h) && std::isfinite(k_from + h))) s = status::bad_parameter;
+    return s;
   }
   T scale() const noexcept {
     if (opt_.knots != knot_rule::uniform) return T(1);

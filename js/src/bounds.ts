@@ -1,6 +1,6 @@
 // Per-segment analytic bounds (bounds.hpp): the maximum distance from the chord (paper eq. 4 /
 // eq. 10, ERRATA A10, B5); the loop-freedom guarantee is decided by the generator (spline.ts).
-import { dot, maxAbs, norm, scale, type Point } from './point.js';
+import { dot, maxAbs, norm, type Point } from './point.js';
 import { type HermiteSegment } from './segment.js';
 
 export interface ChordDeviation {
@@ -18,15 +18,15 @@ export function perpendicular(x: Point, d: Point, out: Point): Point {
     out.set(x);
     return out;
   }
-  const id = 1 / md, ix = 1 / mx;
+  // divided, not multiplied by a reciprocal, which would overflow for a subnormal maximum
   let xu = 0, uu = 0; // dot(xs, u), dot(u, u)
   for (let i = 0; i < N; ++i) {
-    const u = id * d[i]!;
-    xu += (ix * x[i]!) * u;
+    const u = d[i]! / md;
+    xu += (x[i]! / mx) * u;
     uu += u * u;
   }
   const s = xu / uu;
-  for (let i = 0; i < N; ++i) out[i] = mx * (ix * x[i]! - s * (id * d[i]!));
+  for (let i = 0; i < N; ++i) out[i] = mx * (x[i]! / mx - s * (d[i]! / md));
   return out;
 }
 
@@ -82,10 +82,15 @@ export function maxChordDeviation(s: HermiteSegment): ChordDeviation {
   const d = s.chord();
   const a = perpendicular(s.startTangentW(), d, new Float64Array(N));
   const b = perpendicular(s.endTangentW(), d, new Float64Array(N));
-  // Scale A and B to unit size first, so that the squares neither overflow nor underflow.
+  // Scale A and B to unit size first, so that the squares neither overflow nor underflow
+  // (divided: the reciprocal of a subnormal scale overflows).
   const sc = maxAbs(a, N) > maxAbs(b, N) ? maxAbs(a, N) : maxAbs(b, N);
   if (!(sc > 0)) return best;
-  const as = scale(1 / sc, a, new Float64Array(N)), bs = scale(1 / sc, b, new Float64Array(N));
+  const as = new Float64Array(N), bs = new Float64Array(N);
+  for (let i = 0; i < N; ++i) {
+    as[i] = a[i]! / sc;
+    bs[i] = b[i]! / sc;
+  }
   const aa = dot(as, as, N), ab = dot(as, bs, N), bb = dot(bs, bs, N);
   const g0 = aa, g1 = -2 * (aa + ab), g2 = aa + 2 * ab + bb;
   const k: Cubic = [2 * g0, 3 * g1 - 4 * g0, 4 * g2 - 5 * g1, -6 * g2];

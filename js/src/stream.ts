@@ -171,6 +171,7 @@ export class Stream {
   private tf_ = 0; // find(): the parameter
   private tq_ = 0; // peekAt(), sampleAt(): the parameter t
   private at_ = 0; // retargetImpl(): the parameter at
+  private taking_ = false; // takePoint(): reading a point's coordinates
   private readonly iv_ = new IntervalArgs();
   private readonly len_ = new NumberOut();
   private readonly k_: Kinematics; // sample / evaluate
@@ -221,16 +222,18 @@ export class Stream {
   // overloads). Returns a status; a rejected call leaves the state exactly as it was.
   push(p: PointLike, time?: number): Status {
     if (p.length !== this.N) return Status.sizeMismatch;
+    const q = this.takePoint(p); // first (see takePoint)
+    if (q === null) return Status.badParameter;
     if (time === undefined) {
       if (this.timed()) return Status.badParameter; // a timed stream needs push(p, time)
       this.time_ = 0;
-      return this.pushImpl(this.takePoint(p));
+      return this.pushImpl(q);
     }
     if (!this.timed()) return Status.badParameter; // only a timed stream takes times
     if (!Number.isFinite(time)) return Status.notFinite;
     if (this.countPoints_ > 0 && !(time > this.lastDataTime_)) return Status.notIncreasing;
     this.time_ = time;
-    return this.pushImpl(this.takePoint(p));
+    return this.pushImpl(q);
   }
   // The same, throwing InvalidInput that names the argument.
   pushOrThrow(p: PointLike, time?: number): void {
@@ -353,8 +356,17 @@ export class Stream {
   // The caller's point into in_ (its length checked). TypedArray.prototype.set, not copy(): a
   // builtin keeps no type feedback, while copy() is shared with every other caller, and once it has
   // seen five kinds of array its element load is generic, which boxes each Float64Array element.
-  private takePoint(p: PointLike): Point {
-    this.in_.set(p);
+  // p's coordinates into in_, before anything else of a push or retarget: reading them can run
+  // user code (a valueOf), which then sees no half-made call. A push or retarget made from inside
+  // that code is refused (null: bad_parameter), since in_ is being filled.
+  private takePoint(p: PointLike): Point | null {
+    if (this.taking_) return null;
+    this.taking_ = true;
+    try {
+      this.in_.set(p);
+    } finally {
+      this.taking_ = false;
+    }
     return this.in_;
   }
 
@@ -366,17 +378,19 @@ export class Stream {
   // parameter-driven streams, retarget(p, at, time) for timestamped ones.
   retarget(p: PointLike, at: number, time?: number): Status {
     if (p.length !== this.N) return Status.sizeMismatch;
+    const q = this.takePoint(p); // first (see takePoint)
+    if (q === null) return Status.badParameter;
     this.at_ = typeof at === 'number' ? at : NaN; // (see sample)
     if (time === undefined) {
       if (this.timed()) return Status.badParameter;
       this.time_ = 0;
-      return this.retargetImpl(this.takePoint(p));
+      return this.retargetImpl(q);
     }
     if (!this.timed()) return Status.badParameter;
     if (!Number.isFinite(time)) return Status.notFinite;
     if (Number.isFinite(at) && !(time > at)) return Status.notIncreasing;
     this.time_ = time;
-    return this.retargetImpl(this.takePoint(p));
+    return this.retargetImpl(q);
   }
   retargetOrThrow(p: PointLike, at: number, time?: number): void {
     const s = this.retarget(p, at, time);
@@ -529,23 +543,25 @@ export class Stream {
   // ---- knots --------------------------------------------------------------------------------
   // Parameter length of the segment from `from` (at knot iv.kFrom, data time iv.dataFrom) to p,
   // whose data time is iv.time, into iv.h.
+  // The knot it ends at, kFrom + h, must be finite too (as the curve's knots, spline.ts).
   private interval(from: Point, p: Point, iv: IntervalArgs): Status {
     const o = this.opt_;
+    let s: Status = Status.ok;
     if (o.knots === 'uniform') {
       iv.h = o.timeScale; // sect. 2: one unit per segment
-      return Status.ok;
-    }
-    if (o.knots === 'power') { // eq. (7), beta = iv.beta
-      const s = powerIntervalOf(sub(p, from, this.di_), this.N, iv);
+    } else if (o.knots === 'power') { // eq. (7), beta = iv.beta
+      s = powerIntervalOf(sub(p, from, this.di_), this.N, iv);
       iv.h *= o.timeScale;
-      return s !== Status.ok ? s : Number.isFinite(iv.h) ? Status.ok : Status.badParameter;
+    } else {
+      // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
+      // less than catchUp of the data interval
+      iv.h = iv.time - iv.kFrom;
+      const floor = o.catchUp * (iv.time - iv.dataFrom);
+      if (!(iv.h >= floor)) iv.h = floor;
+      if (!(iv.h > 0)) s = Status.badParameter;
     }
-    // times (ERRATA D): the data interval; a segment that starts late is shortened, but to no
-    // less than catchUp of the data interval
-    iv.h = iv.time - iv.kFrom;
-    const floor = o.catchUp * (iv.time - iv.dataFrom);
-    if (!(iv.h >= floor)) iv.h = floor;
-    return Number.isFinite(iv.h) && iv.h > 0 ? Status.ok : Status.badParameter;
+    if (s === Status.ok && !(Number.isFinite(iv.h) && Number.isFinite(iv.kFrom + iv.h))) s = Status.badParameter;
+    return s;
   }
 
   // ---- tangents: tangentRules.ts with the stream's rule, end conditions and scale (tscale_)

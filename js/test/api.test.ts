@@ -602,3 +602,24 @@ describe('package contents (npm pack)', () => {
     expect(typeof t.ThreePointSpline).toBe('function');
   });
 });
+
+// As test_api.cpp's ChordDeviationOfSubnormalVectors: subnormal chords and tangents, chords along
+// an axis (the distance is one coordinate); the scaling divides (a reciprocal would overflow).
+describe('chord deviation of subnormal vectors', () => {
+  it('is finite and right', () => {
+    const tiny = 1e-310;
+    const p = [[0, 0], [tiny, 0], [tiny, 1], [2, 1]];
+    const tps = new ThreePointSpline(p, { alpha: 1 });
+    // eq. (4): (4/27) |alpha| |D_{r,r-1}| sin(theta), theta = 90 deg
+    expect(Math.abs(tps.chordDeviation(1).distance - 4 / 27 * tiny)).toBeLessThanOrEqual(1e-9 * tiny);
+    expect(Math.abs(tps.chordDistanceAt(1.5) - Math.abs(tps.evaluate(1.5)[0]! - tiny))).toBeLessThanOrEqual(1e-9 * tiny);
+    const cr = new CatmullRomSpline(p, { alpha: 0.5, start: { kind: 'tangent', tangent: [tiny, tiny] } });
+    let brute = 0; // segment 0 lies along the x axis: its distance is |y|
+    for (let i = 0; i <= 4000; ++i) brute = Math.max(brute, Math.abs(cr.segments[0]!.positionAt(i / 4000)[1]!));
+    const d0 = cr.chordDeviation(0);
+    expect(brute).toBeGreaterThan(0.05);
+    expect(d0.distance).toBeGreaterThanOrEqual(brute * (1 - 1e-12));
+    expect(Math.abs(d0.distance - brute)).toBeLessThanOrEqual(1e-6 * brute);
+    expect(Math.abs(cr.chordDistanceAt(0.5) - Math.abs(cr.evaluate(0.5)[1]!))).toBeLessThanOrEqual(1e-12);
+  });
+});

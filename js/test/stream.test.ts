@@ -275,6 +275,47 @@ describe('stream: huge knots (test_stream.cpp TailScalesWithTheKnots; tangent_ru
   });
 });
 
+// As test_stream.cpp's KnotsThatOverflowAreRefused: a knot that would overflow is refused (it made
+// readyUntil() infinite and every later point unreachable).
+describe('stream: knots that overflow (test_stream.cpp KnotsThatOverflowAreRefused)', () => {
+  it.each(methods.filter((m) => m.knots !== 'times'))('$name', (m) => {
+    const s = new Stream(optionsOf(m, { timeScale: m.knots === 'uniform' ? 1e308 : 1e307 }));
+    let st: Status = Status.ok, accepted = 0;
+    for (let i = 0; i < 40 && st === Status.ok; ++i) {
+      st = s.push([i, i % 2, 0]);
+      if (st === Status.ok) ++accepted;
+      expect(Number.isFinite(s.readyUntil()) && Number.isFinite(s.newestKnot()), `push ${i}`).toBe(true);
+    }
+    expect(st).toBe(Status.badParameter);
+    expect(accepted).toBeGreaterThanOrEqual(2);
+    expect(s.pushed()).toBe(accepted);
+    const k = makeKinematics(3);
+    expect(s.peek(s.readyUntil(), k)).toBe(Status.ok);
+    expect(k.position.every(Number.isFinite)).toBe(true);
+  });
+});
+
+// Reading a point's coordinates can run user code (a valueOf). A push or retarget made from there is
+// refused, and the outer call goes on with its own arguments (they were read into fields before).
+describe('stream: a call from inside a coordinate\'s valueOf', () => {
+  it('is refused, and the outer call is unaffected', () => {
+    const make = (): Stream => {
+      const s = new Stream({ dim: 2 });
+      for (const p of [[0, 0], [1, 1], [2, 0]]) expect(s.push(p)).toBe(Status.ok);
+      return s;
+    };
+    const ref = make();
+    ref.sample(0.5, makeKinematics(2));
+    expect(ref.retarget([5, 5], 0.6)).toBe(Status.ok);
+    const s = make();
+    const inner: Status[] = [];
+    const sneaky = { valueOf: (): number => { s.sample(0.5, makeKinematics(2)); inner.push(s.retarget([9, 9], 0.9), s.push([7, 7])); return 5; } };
+    expect(s.retarget([sneaky as unknown as number, 5], 0.6)).toBe(Status.ok);
+    expect(inner).toEqual([Status.badParameter, Status.badParameter]);
+    expect(snap(s)).toEqual(snap(ref));
+  });
+});
+
 describe('stream: bad input', () => {
   it('returns the C++ statuses and keeps its state', () => {
     const s = new Stream({ dim: 3, knots: 'times' });

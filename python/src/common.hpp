@@ -79,10 +79,17 @@ inline bool require_float(const any_array& a, const char* name) {
   type_fail(std::string(name) + ": dtype " + dtype_name(a.dtype()) + " is not supported; pass float64 or float32");
 }
 
-// x as T; a finite x beyond T's range is refused rather than turned into an infinity.
+// What becomes of a finite value beyond T's range (float32 only): data (points, times) is refused
+// rather than turned into an infinity; a parameter t saturates to the largest finite T, so that
+// the outside= policy decides (clamp it, or name it out of the domain).
+enum class beyond { refuse, saturate };
+
+// x as T (see beyond).
 template <class T>
-inline T narrow(double x, const char* name) {
+inline T narrow(double x, const char* name, beyond b = beyond::refuse) {
   const T v = static_cast<T>(x);
+  if (std::isinf(v) && std::isfinite(x) && b == beyond::saturate)
+    return std::copysign(std::numeric_limits<T>::max(), v);
   if (std::isinf(v) && std::isfinite(x))
     fail(tp::status::not_finite, std::string(name) + ": " + number(x) + " does not fit in float32 (largest " +
                                      number(double(std::numeric_limits<T>::max())) + "); pass float64 [not_finite]");
@@ -91,11 +98,12 @@ inline T narrow(double x, const char* name) {
 
 // Element (i) or (i, j) of a float32/float64 array with any strides, as T.
 template <class T>
-inline T element(const any_array& a, bool f32, const char* name, std::size_t i, std::size_t j = 0) {
+inline T element(const any_array& a, bool f32, const char* name, std::size_t i, std::size_t j = 0,
+                 beyond b = beyond::refuse) {
   const std::int64_t off = static_cast<std::int64_t>(i) * a.stride(0) +
                            (a.ndim() > 1 ? static_cast<std::int64_t>(j) * a.stride(1) : 0);
   if (f32) return static_cast<T>(static_cast<const float*>(a.data())[off]);
-  return narrow<T>(static_cast<const double*>(a.data())[off], name);
+  return narrow<T>(static_cast<const double*>(a.data())[off], name, b);
 }
 
 // Points: shape (n, N), float32 or float64 of the expected kind, any strides (copied once).
@@ -125,12 +133,12 @@ tp::point<T, N> read_point(const any_array& a, const char* name) {
 
 // A 1-D array of values (parameters, times), any strides (copied once).
 template <class T>
-std::vector<T> read_values(const any_array& a, const char* name) {
+std::vector<T> read_values(const any_array& a, const char* name, beyond b = beyond::refuse) {
   const bool f32 = require_float(a, name);
   if (a.ndim() != 1)
     throw nb::value_error((std::string(name) + ": expected a 1-D array, got shape " + shape_string(a)).c_str());
   std::vector<T> v(a.shape(0));
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = element<T>(a, f32, name, i);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = element<T>(a, f32, name, i, 0, b);
   return v;
 }
 

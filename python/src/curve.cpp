@@ -272,7 +272,7 @@ class py_curve {
   // and under the "raise" policy inside [k_0, k_{n-1}].
   template <class T, class C>
   static std::vector<T> parameters(const C& c, const any_array& t, outside_policy pol) {
-    std::vector<T> ts = read_values<T>(t, "t");
+    std::vector<T> ts = read_values<T>(t, "t", beyond::saturate);
     for (std::size_t i = 0; i < ts.size(); ++i)
       if (!std::isfinite(ts[i]))
         fail(pol == outside_policy::raise ? tp::status::out_of_domain : tp::status::not_finite,

@@ -157,7 +157,7 @@ class py_stream {
       using S = std::decay_t<decltype(s)>;
       using T = typename S::point_type::scalar;
       constexpr int N = S::point_type::dim;
-      const std::vector<T> ts = read_values<T>(t, "t");
+      const std::vector<T> ts = read_values<T>(t, "t", beyond::saturate);
       T* out = nullptr;
       nb::object a = new_array<T>({ts.size(), std::size_t(N)}, out);
       sample_all(s, ts, advance, advance ? "evaluate" : "peek", [&](std::size_t i, const tp::kinematics<T, N>& k) {
@@ -173,7 +173,7 @@ class py_stream {
       using S = std::decay_t<decltype(s)>;
       using T = typename S::point_type::scalar;
       constexpr int N = S::point_type::dim;
-      const std::vector<T> ts = read_values<T>(t, "t");
+      const std::vector<T> ts = read_values<T>(t, "t", beyond::saturate);
       const std::size_t m = ts.size();
       T *p = nullptr, *v = nullptr, *acc = nullptr;
       nb::object ap = new_array<T>({m, std::size_t(N)}, p), av = new_array<T>({m, std::size_t(N)}, v),

@@ -231,6 +231,27 @@ TEST(Api, ChordDeviationAtExtremeScales) {
   expect_deviation_scales<float>({1.0f, 1e-30f, 1e-20f, 1e20f, 1e30f});
 }
 
+// Subnormal chords and tangents: the scaling divides by their largest coordinate (its reciprocal
+// would overflow). Chords along an axis, so the distance from the chord is one coordinate.
+TEST(Api, ChordDeviationOfSubnormalVectors) {
+  const double tiny = 1e-310;
+  const std::vector<P2> pts{{{0, 0}}, {{tiny, 0}}, {{tiny, 1}}, {{2, 1}}};
+  const auto tps = gen(tangent_rule::three_point, param::uniform(1.0), pts).build();
+  const auto d1 = tps.max_chord_deviation(1);  // eq. (4): (4/27) |alpha| |D_{r,r-1}| sin(theta), theta = 90 deg
+  EXPECT_NEAR(d1.distance, 4.0 / 27.0 * tiny, 1e-9 * tiny);
+  EXPECT_NEAR(tps.chord_distance_at(1.5), std::fabs(tps.evaluate(1.5)[0] - tiny), 1e-9 * tiny);
+  auto g = gen(tangent_rule::catmull_rom, param::uniform(0.5), pts);
+  g.start = end_condition<double, 2>::given(P2{{tiny, tiny}});
+  const auto cr = g.build();
+  double brute = 0;  // segment 0 lies along the x axis: its distance is |y|
+  for (int i = 0; i <= 4000; ++i) brute = std::max(brute, std::fabs(cr.segments()[0].position_at(i / 4000.0)[1]));
+  const auto d0 = cr.max_chord_deviation(0);
+  EXPECT_GT(brute, 0.05);
+  EXPECT_GE(d0.distance, brute * (1 - 1e-12));
+  EXPECT_NEAR(d0.distance, brute, 1e-6 * brute);
+  EXPECT_NEAR(cr.chord_distance_at(0.5), std::fabs(cr.evaluate(0.5)[1]), 1e-12);
+}
+
 TEST(Api, NormOfANaNIsNaN) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(std::isnan(norm(P2{{nan, 0}})));

@@ -247,6 +247,31 @@ TEST(Stream, TailScalesWithTheKnots) {
   }
 }
 
+// A knot that would overflow is refused, as the curve's knots are (it made ready_until() inf and
+// every later point unreachable).
+TEST(Stream, KnotsThatOverflowAreRefused) {
+  for (const method& m : methods) {
+    if (m.knots == knot_rule::times) continue;  // its knots are the given (finite) times
+    SCOPED_TRACE(m.name);
+    auto o = options_of(m);
+    o.time_scale = m.knots == knot_rule::uniform ? 1e308 : 1e307;
+    stream<double, 3> s(o);
+    status st = status::ok;
+    int accepted = 0;
+    for (int i = 0; i < 40 && st == status::ok; ++i) {
+      st = s.push(P3{{double(i), double(i % 2), 0}});
+      if (st == status::ok) ++accepted;
+      EXPECT_TRUE(std::isfinite(s.ready_until()) && std::isfinite(s.newest_knot())) << i;
+    }
+    EXPECT_EQ(st, status::bad_parameter);
+    EXPECT_GE(accepted, 2);
+    EXPECT_EQ(s.pushed(), std::size_t(accepted));
+    kinematics<double, 3> k;
+    ASSERT_EQ(s.peek(s.ready_until(), k), status::ok);
+    EXPECT_TRUE(all_finite(k.position));
+  }
+}
+
 TEST(Stream, RejectsBadInputAndKeepsItsState) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   opts timed;

@@ -254,9 +254,9 @@ def test_integers_beyond_the_cores_types_are_named():
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_a_non_finite_t_is_refused_under_every_policy(outside, bad):
     c = tp.CatmullRomSpline(P, beta=0.5)
-    for call in (lambda: c.evaluate([1.0, bad], outside=outside), lambda: c.kinematics([bad], outside=outside),
-                 lambda: c.chord_distance([bad], outside=outside), lambda: c.locate([0.5, bad])):
-        with pytest.raises(tp.InvalidInput, match=r"t: t\[1\] = (nan|inf|-inf) is not finite|t: t\[0\]") as e:
+    for call in (lambda: c.evaluate([1.0, bad], outside=outside), lambda: c.kinematics([1.0, bad], outside=outside),
+                 lambda: c.chord_distance([1.0, bad], outside=outside), lambda: c.locate([0.5, bad])):
+        with pytest.raises(tp.InvalidInput, match=r"^t: t\[1\] = (nan|inf|-inf) is not finite$") as e:
             call()
         assert e.value.status == "not_finite"
 
@@ -287,3 +287,14 @@ def test_float32_input_beyond_its_range_is_named_not_called_infinite():
                                              r"\(in float32 both are 16777216; use dtype=float64\)"):
         s.push([1.0], time=16777217.0)
     assert s.pushed == 1
+
+
+def test_a_float32_t_beyond_float32_is_outside_the_domain_not_an_error_of_its_own():
+    c = tp.ThreePointSpline(P.astype(np.float32))
+    np.testing.assert_array_equal(c.evaluate([1e39, -1e39], outside="clamp"), c.evaluate([3.0, 0.0]))
+    with pytest.raises(tp.InvalidInput, match=r"is outside the domain") as e:
+        c.evaluate(1e39)
+    assert e.value.status == "out_of_domain"
+    s = tp.Stream(1, dtype=np.float32)
+    s.push_many(np.array([[0.0], [1.0]]))
+    np.testing.assert_array_equal(s.peek(1e39), s.peek(1e30))  # far in the tail: the hold

@@ -146,3 +146,14 @@ def test_a_copied_stream_is_independent():
         assert s.pushed == 3 and c.pushed == 0
     with pytest.raises(TypeError, match="a Stream cannot be pickled"):
         pickle.dumps(s)
+
+
+def test_a_knot_that_would_overflow_is_refused_and_nothing_is_lost():
+    s = tp.Stream(1, time_scale=1e308)
+    s.push([0.0])
+    s.push([1.0])
+    before = (s.pushed, s.ready_until, s.peek([0.0, 5e307, 1e308]).tolist())
+    with pytest.raises(tp.InvalidInput, match="overflow") as e:
+        s.push([2.0])  # its segment would end at 2e308
+    assert e.value.status == "bad_parameter"
+    assert (s.pushed, s.ready_until, s.peek([0.0, 5e307, 1e308]).tolist()) == before
