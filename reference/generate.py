@@ -370,6 +370,8 @@ def cases_for(method):
         # the tangent is used as is, not multiplied by alpha
         add("tps_tangent_start_uniform_alpha_0p5_2d", "uniform", const(0.5), rand_pts(2, 5, 5), start=tan)
         add("tps_tangent_start_power_beta_1_2d", "power", const(1.0), rand_pts(2, 5, 5), start=tan)
+        # alpha < 0: ERRATA B2's other loop-free range (loop_free true)
+        add("tps_uniform_alpha_m1_2d", "uniform", const(-1.0), rand_pts(2, 5, 8))
     else:
         add("cr_tangent_start_tangent_end_uniform_alpha_0p3_2d", "uniform", const(f32(0.3)), rand_pts(2, 5, 5),
             start=tan, end=tan)

@@ -544,7 +544,7 @@ class Spline:
             return True
         if self.method == "tps":
             lam = self.alpha[r] if self.rule == "uniform" else mpf(1)   # ERRATA B2 / B3
-            return bool(0 <= lam < 4)
+            return bool(lam < 4)   # B2: loop-free for 0 <= alpha < 4, and no loop inside [0, 1] for alpha < 0
         if self.rule != "power":
             return False
         if self.beta[r] != mpf(0.5):

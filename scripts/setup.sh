@@ -10,6 +10,11 @@ has() { [[ " $want " == *" $1 "* ]]; }
 apt_pkgs=()
 has cpp && apt_pkgs+=(cmake ninja-build g++ libgtest-dev nlohmann-json3-dev libeigen3-dev libglm-dev)
 has browser && apt_pkgs+=(chromium)
+# Python: the venv module and the headers the extension builds against, from Debian's packages
+# only where the interpreter lacks them (a python3 from elsewhere usually has both)
+if has python && ! "${PYTHON:-python3}" -c 'import ensurepip, os, sysconfig; assert os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h"))' 2>/dev/null; then
+  apt_pkgs+=(python3-venv python3-dev)
+fi
 missing=()
 for p in "${apt_pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
@@ -36,6 +41,12 @@ if has python; then
 fi
 
 if has js && [ -f js/package.json ]; then
+  # Node.js is not installed here: Debian 12's is 18, and vite and vitest need 20.19 or 22.12 on
+  node_version=$(node --version 2>/dev/null || echo none)
+  if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 22 || (a === 22 && b >= 12) || (a === 20 && b >= 19) || a === 21 ? 0 : 1)' 2>/dev/null; then
+    echo "setup: js/ needs Node.js 20.19+ (or 22.12+) with npm; found $node_version. Install it (nodejs.org, or NodeSource on Debian) and run again." >&2
+    exit 1
+  fi
   if [ ! -d js/node_modules ] || [ js/package-lock.json -nt js/node_modules/.package-lock.json ]; then
     echo "setup: npm ci in js/"
     (cd js && npm ci --no-audit --no-fund --loglevel=error)
