@@ -43,7 +43,7 @@ fi
 if has js && [ -f js/package.json ]; then
   # Node.js is not installed here: Debian 12's is 18, and vite and vitest need 20.19 or 22.12 on
   node_version=$(node --version 2>/dev/null || echo none)
-  if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 22 || (a === 22 && b >= 12) || (a === 20 && b >= 19) || a === 21 ? 0 : 1)' 2>/dev/null; then
+  if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 22 || (a === 22 && b >= 12) || (a === 20 && b >= 19) ? 0 : 1)' 2>/dev/null; then
     echo "setup: js/ needs Node.js 20.19+ (or 22.12+) with npm; found $node_version. Install it (nodejs.org, or NodeSource on Debian) and run again." >&2
     exit 1
   fi
