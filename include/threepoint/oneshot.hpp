@@ -148,12 +148,22 @@ point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const p
 }
 
 namespace detail {
-// s_r / s_{r-1} from the scaled norms, for chords whose squared length is not a normal number.
+// x^beta for x >= 0, with the exponents the fast paths take as roots.
+template <class T>
+T power_of(T x, T beta) noexcept {
+  if (beta == T(0.5)) return sqrt_nonnegative(x);
+  if (beta == T(1)) return x;
+  if (beta == T(0)) return T(1);
+  return std::pow(x, beta);
+}
+// s_r / s_{r-1} = (|D_{r+1,r}| / |D_{r,r-1}|)^beta from the scaled norms, for chords whose squared
+// length is not a normal number: a ratio of lengths before the power, so that no |D|^beta
+// overflows (beta > 1 and long chords).
 template <class T, int N>
 THREEPOINT_COLD T knot_ratio_scaled(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                     T beta) noexcept {
-  const T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta);  // each normal one as usual
-  return s0 > 0 ? s1 / s0 : T(0);
+  const T n0 = norm(p0 - pm), n1 = norm(p1 - p0);
+  return n0 > 0 ? power_of(n1 / n0, beta) : T(0);
 }
 }  // namespace detail
 
@@ -218,29 +228,46 @@ inline point<T, N> catmull_rom_weighted(const point<T, N>& p0, const point<T, N>
   for (int i = 0; i < N; ++i) f.v[i] = p0.v[i] + cd * d.v[i] + c0 * d0.v[i] + c2 * d2.v[i];
   return f;
 }
-// Recursive CR from its three knot intervals: s = |D|^beta from the scaled norms (any scale), a
-// coincident neighbour as under `extend`, then eq. (9)'s tangents (ERRATA C: the Barry-Goldman
+// Recursive CR from its three knot lengths s (any common scale: the weights are of degree 0 in s):
+// a coincident neighbour as under `extend`, then eq. (9)'s tangents (ERRATA C: the Barry-Goldman
 // tangent) with q = D / s multiplied out: (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2).
-// At beta = 0.5 this takes six roots and four divisions, where catmull_rom_recursive_at's knot
-// ratios take four roots and two divisions (four in float).
 template <class T, int N>
-inline point<T, N> catmull_rom_recursive_from_knots(const point<T, N>& pm, const point<T, N>& p0,
-                                                    const point<T, N>& p1, const point<T, N>& p2, T w,
-                                                    T beta) noexcept {
-  T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta), s2 = knot_length(p1, p2, beta);
+inline point<T, N> catmull_rom_recursive_from_lengths(const point<T, N>& pm, const point<T, N>& p0,
+                                                      const point<T, N>& p1, const point<T, N>& p2, T w, T s0,
+                                                      T s1, T s2) noexcept {
   if (!(s1 > 0)) return p0;  // a skipped segment
   if (!(s0 > 0) || !(s2 > 0)) return catmull_rom_recursive_coincident(pm, p0, p1, p2, s0, s1, s2, w);
-  constexpr T top = std::numeric_limits<T>::max();
-  if (!(s0 + s1 <= top && s1 + s2 <= top)) {  // the weights are of degree 0 in s: halve them all
-    s0 *= T(0.5);
-    s1 *= T(0.5);
-    s2 *= T(0.5);
-  }
   const T i01 = T(1) / (s0 + s1), i12 = T(1) / (s1 + s2);
   // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge
   // chords, or for chords of very different lengths (the second factor is at most 1)
   const T a1 = s0 * i01, b1 = s2 * i12, a0 = (s1 / s0) * (s1 * i01), b2 = (s1 / s2) * (s1 * i12);
   return catmull_rom_weighted(p0, p0 - pm, p1 - p0, p2 - p1, a0, a1, b1, b2, w);
+}
+// Knot lengths that overflow (|D|^beta, beta > 1, long chords), or whose sums do: the lengths of the
+// chords divided by the same power of two 2^e, near the longest, before the power. Each s is then at
+// most 2^beta, and all share the factor 2^(-e beta), which the weights do not see.
+template <class T, int N>
+THREEPOINT_COLD point<T, N> catmull_rom_recursive_relative(const point<T, N>& pm, const point<T, N>& p0,
+                                                           const point<T, N>& p1, const point<T, N>& p2, T w,
+                                                           T beta) noexcept {
+  const T n0 = norm(p0 - pm), n1 = norm(p1 - p0), n2 = norm(p2 - p1);
+  const T top = std::max(n0, std::max(n1, n2));
+  if (!(top > 0) || !std::isfinite(top)) return p0;  // every point coincides (or a chord is not finite)
+  const T unit = std::ldexp(T(1), -std::ilogb(top));
+  return catmull_rom_recursive_from_lengths(pm, p0, p1, p2, w, power_of(n0 * unit, beta), power_of(n1 * unit, beta),
+                                            power_of(n2 * unit, beta));
+}
+// Recursive CR from its three knot intervals s = |D|^beta (eq. 7), from the scaled norms. At
+// beta = 0.5 this takes six roots and four divisions, where catmull_rom_recursive_at's knot ratios
+// take four roots and two divisions (four in float).
+template <class T, int N>
+inline point<T, N> catmull_rom_recursive_from_knots(const point<T, N>& pm, const point<T, N>& p0,
+                                                    const point<T, N>& p1, const point<T, N>& p2, T w,
+                                                    T beta) noexcept {
+  const T s0 = knot_length(pm, p0, beta), s1 = knot_length(p0, p1, beta), s2 = knot_length(p1, p2, beta);
+  constexpr T top = std::numeric_limits<T>::max();
+  if (!(s0 + s1 <= top && s1 + s2 <= top)) return catmull_rom_recursive_relative(pm, p0, p1, p2, w, beta);
+  return catmull_rom_recursive_from_lengths(pm, p0, p1, p2, w, s0, s1, s2);
 }
 // The rare cases of catmull_rom_recursive_at (chords outside the band, coincident neighbours, beta
 // outside [0, 1]), out of line.

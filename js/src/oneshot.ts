@@ -7,7 +7,7 @@
 // segment's own chord (the `extend` rule at that side).
 // Every function writes into `out` and, after the first call for a dimension, allocates nothing.
 import { powerInterval, type Interval } from './knotRules.js';
-import { DBL_MIN, dot, type Point, type PointLike } from './point.js';
+import { DBL_MIN, dot, norm, type Point, type PointLike } from './point.js';
 import { InvalidInput, Status } from './status.js';
 
 // sqrt(DBL_MIN): squared chords within [SQUARE_BAND, 1 / SQUARE_BAND] have a normal quotient
@@ -63,6 +63,14 @@ function knotLength(d: PointLike, dim: number, beta: number, iv: Interval): numb
   return Math.pow(dd, beta / 2);
 }
 
+// x^beta for x >= 0, with the exponents the fast paths take as roots (oneshot.hpp power_of).
+function powerOf(x: number, beta: number): number {
+  if (beta === 0.5) return Math.sqrt(x);
+  if (beta === 1) return x;
+  if (beta === 0) return 1;
+  return Math.pow(x, beta);
+}
+
 // The dimension, p0's: every other point and `out` must have as many coordinates (InvalidInput,
 // size_mismatch, naming the argument). Fixed arguments, no rest array: the check allocates nothing.
 function dimOf(out: Point, p0: PointLike, pm: PointLike, p1: PointLike, p2?: PointLike): number {
@@ -107,8 +115,10 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
     const ratio = dd1 / dd0;
     k = beta === 0.5 ? Math.sqrt(Math.sqrt(ratio)) : beta === 1 ? Math.sqrt(ratio) : Math.pow(ratio, beta / 2);
   } else {
-    const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv);
-    k = s0 > 0 ? s1 / s0 : 0;
+    // (|D_{r+1,r}| / |D_{r,r-1}|)^beta from the scaled norms: a ratio of lengths before the power, so
+    // that no |D|^beta overflows (beta > 1 and long chords); oneshot.hpp knot_ratio_scaled
+    const n0 = norm(s.d0, N), n1 = norm(s.d, N);
+    k = n0 > 0 ? powerOf(n1 / n0, beta) : 0;
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, in the order of oneshot.hpp
@@ -144,7 +154,27 @@ function catmullRomWeighted(p0: PointLike, s: Scratch, N: number, a0: number, a1
 // The knot intervals s from the scaled norms, and eq. (9) with q = D / s multiplied out:
 // (s1^2/s0 D0 + s0 D1)/(s0+s1), (s2 D1 + s1^2/s2 D2)/(s1+s2).
 function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: number, beta: number, out: Point): Point {
-  let s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
+  const s0 = knotLength(s.d0, N, beta, s.iv), s1 = knotLength(s.d, N, beta, s.iv), s2 = knotLength(s.d2, N, beta, s.iv);
+  if (!(s0 + s1 <= Number.MAX_VALUE && s1 + s2 <= Number.MAX_VALUE)) return catmullRomRecursiveRelative(p0, s, N, w, beta, out);
+  return catmullRomFromLengths(p0, s, N, w, s0, s1, s2, out);
+}
+// Knot lengths that overflow (|D|^beta, beta > 1, long chords), or whose sums do: the chords' lengths
+// divided by the same power of two 2^e, near the longest, before the power; each s is then at most
+// 2^(beta+1), and the common factor is one the weights do not see (oneshot.hpp
+// catmull_rom_recursive_relative).
+function catmullRomRecursiveRelative(p0: PointLike, s: Scratch, N: number, w: number, beta: number, out: Point): Point {
+  const n0 = norm(s.d0, N), n1 = norm(s.d, N), n2 = norm(s.d2, N);
+  const top = Math.max(n0, n1, n2);
+  if (!(top > 0) || !Number.isFinite(top)) { // every point coincides (or a chord is not finite)
+    for (let i = 0; i < N; ++i) out[i] = p0[i]!;
+    return out;
+  }
+  const unit = 2 ** -Math.floor(Math.log2(top));
+  return catmullRomFromLengths(p0, s, N, w, powerOf(n0 * unit, beta), powerOf(n1 * unit, beta), powerOf(n2 * unit, beta), out);
+}
+// From the three knot lengths s (any common scale: eq. (9)'s weights are of degree 0 in s).
+function catmullRomFromLengths(p0: PointLike, s: Scratch, N: number, w: number, s0: number, s1: number, s2: number,
+  out: Point): Point {
   if (!(s1 > 0)) { // a skipped segment
     for (let i = 0; i < N; ++i) out[i] = p0[i]!;
     return out;
@@ -159,11 +189,6 @@ function catmullRomRecursiveGeneral(p0: PointLike, s: Scratch, N: number, w: num
       s.b[i] = s1 * s.b[i]!;
     }
     return hermitePoint(p0, s.d, s.a, s.b, w, out);
-  }
-  if (!(s0 + s1 <= Number.MAX_VALUE && s1 + s2 <= Number.MAX_VALUE)) { // eq. (9)'s weights are of degree 0 in s: halve them all
-    s0 *= 0.5;
-    s1 *= 0.5;
-    s2 *= 0.5;
   }
   const i01 = 1 / (s0 + s1), i12 = 1 / (s1 + s2);
   // (s1 / s0) (s1 / (s0 + s1)) rather than s1^2 / s0 / (s0 + s1): no under- or overflow for tiny or huge

@@ -527,15 +527,19 @@ describe('extreme scales, repeated points, the domain end, an empty curve (test_
       const c = new CatmullRomSpline([[0], [1], [3]], { times: [-T, 0, T] });
       expect(Math.abs(c.evaluate(0, 1)[0]! * T - 1.5), `T ${T}`).toBeLessThanOrEqual(1e-14); // (1/T + 2/T) / 2
     }
-    // beta 2 and chords near 1e154: the intervals s = |D|^2 sum over DBL_MAX (the general form)
+    // beta 2 and chords near 1e154: the intervals s = |D|^2 sum over DBL_MAX (the general form), and
+    // beyond 1.4e154 they overflow themselves; the result scales with the points all the same
     const base = [[0, 0], [1, 0], [1.2, 0.7], [2, 1]];
-    for (const s of [1e150, 1.1e154]) {
+    for (const s of [1e150, 1.1e154, 1e160, 1e200, 1e300]) {
       const p = base.map((q) => q.map((v) => s * v));
       for (let i = 0; i <= 8; ++i) {
         const w = i / 8;
         const a = catmullRomRecursiveAt(base[0]!, base[1]!, base[2]!, base[3]!, w, 2);
         const b = catmullRomRecursiveAt(p[0]!, p[1]!, p[2]!, p[3]!, w, 2);
         expect(distInf(b.map((x) => x / s), a), `scale ${s} w ${w}`).toBeLessThanOrEqual(1e-14);
+        const ta = threePointRecursiveAt(base[0]!, base[1]!, base[2]!, w, 2);
+        const tb = threePointRecursiveAt(p[0]!, p[1]!, p[2]!, w, 2);
+        expect(distInf(tb.map((x) => x / s), ta), `TPS scale ${s} w ${w}`).toBeLessThanOrEqual(1e-14);
       }
     }
   });

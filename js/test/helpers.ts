@@ -59,11 +59,13 @@ export const timesFor = (n: number): fc.Arbitrary<number[]> =>
 export const pointsAndTimes = (dim: number, min = 2, max = 12): fc.Arbitrary<{ pts: number[][]; times: number[] }> =>
   points(dim, min, max).chain((pts) => timesFor(pts.length).map((times) => ({ pts, times })));
 
+// max |a_i - b_i|, and NaN if a difference is NaN (so that a NaN result fails every bound)
 export function distInf(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let m = 0;
   for (let i = 0; i < a.length; ++i) {
     const x = Math.abs(a[i]! - b[i]!);
-    if (!(x <= m)) m = x;
+    if (Number.isNaN(x)) return NaN;
+    if (x > m) m = x;
   }
   return m;
 }

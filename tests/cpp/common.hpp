@@ -29,9 +29,11 @@ std::vector<pt<T, N>> random_points(std::mt19937_64& rng, std::size_t n) {
   return v;
 }
 
+// max |a_i - b_i|, and NaN if a difference is NaN (max_abs passes over NaN, which would let a NaN
+// result pass a test's bound).
 template <class T, int N>
 T dist_inf(const pt<T, N>& a, const pt<T, N>& b) {
-  return threepoint::max_abs(a - b);
+  return threepoint::largest_magnitude(a - b);
 }
 
 }  // namespace tpt

@@ -136,7 +136,7 @@ TEST(Api, EndConditions) {
     auto c = g.build();
     EXPECT_EQ(c.evaluate(c.domain_begin(), 1), (P2{{0, 0}}));
     if (rule == tangent_rule::catmull_rom) {
-      EXPECT_LE(max_abs(c.evaluate(c.domain_end(), 1)), 1e-13);
+      EXPECT_LE(largest_magnitude(c.evaluate(c.domain_end(), 1)), 1e-13);
     }
     g.start = end_condition<double, 2>::given({{0.25, -3}});
     g.end = end_condition<double, 2>::given({{1, 2}});
@@ -279,10 +279,11 @@ TEST(Api, CatmullRomTangentWhereTheIntervalsSumOverInfinity) {
     const auto c = catmull_rom_spline(std::vector<pt<double, 1>>{{{0}}, {{1}}, {{3}}}, param::timestamps({-T0, 0, T0}));
     EXPECT_NEAR(c.evaluate(0.0, 1)[0] * T0, 1.5, 1e-14) << T0;  // (1/T + 2/T) / 2
   }
-  // (with the power rule the knots themselves would overflow, and are refused.) The one-shot form has
-  // no knots: beta 2 and chords near 1e154 give intervals s = |D|^2 whose sums overflow.
+  // (with the power rule the knots themselves would overflow, and are refused.) The one-shot forms
+  // have no knots: beta 2 and chords near 1e154 give intervals s = |D|^2 whose sums overflow, and
+  // beyond 1.4e154 the intervals themselves do; the result scales with the points all the same.
   const std::vector<P2> base{{{0, 0}}, {{1, 0}}, {{1.2, 0.7}}, {{2, 1}}};
-  for (const double s : {1e150, 1.1e154}) {
+  for (const double s : {1e150, 1.1e154, 1e160, 1e200, 1e300}) {
     std::vector<P2> pts;
     for (const P2& p : base) pts.push_back(s * p);
     for (int i = 0; i <= 8; ++i) {
@@ -293,6 +294,9 @@ TEST(Api, CatmullRomTangentWhereTheIntervalsSumOverInfinity) {
       const P2 ga = catmull_rom_recursive_at(base[0], base[1], base[2], base[3], w, 2.0);
       const P2 gb = catmull_rom_recursive_at(pts[0], pts[1], pts[2], pts[3], w, 2.0);
       EXPECT_LE(tpt::dist_inf((1 / s) * gb, ga), 1e-14) << s << " w " << w;
+      const P2 ta = three_point_recursive_at(base[0], base[1], base[2], w, 2.0);
+      const P2 tb = three_point_recursive_at(pts[0], pts[1], pts[2], w, 2.0);
+      EXPECT_LE(tpt::dist_inf((1 / s) * tb, ta), 1e-14) << s << " w " << w;
     }
   }
 }
@@ -577,8 +581,8 @@ void expect_one_shot_is_the_curve(const std::vector<pt<T, N>>& p, T beta, T scal
     const auto a = catmull_rom_recursive_at(p[0], p[1], p[2], p[3], w, beta);
     const auto b = three_point_recursive_at(p[0], p[1], p[2], w, beta);
     ASSERT_TRUE(all_finite(a) && all_finite(b)) << scale << " " << beta << " " << w;
-    EXPECT_LE(max_abs((T(1) / scale) * (a - cr.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
-    EXPECT_LE(max_abs((T(1) / scale) * (b - tps.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
+    EXPECT_LE(largest_magnitude((T(1) / scale) * (a - cr.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
+    EXPECT_LE(largest_magnitude((T(1) / scale) * (b - tps.segments()[1].position_at(w))), tol) << scale << " " << beta << " " << w;
   }
 }
 template <class T, int N>

@@ -44,7 +44,7 @@ void smoke() {
       g.param = param;
       const curve<T, N> c = g.build();
       for (std::size_t j = 0; j < g.points.size(); ++j)
-        EXPECT_LE(max_abs(c(c.knots()[j]) - g.points[j]), T(4) * std::numeric_limits<T>::epsilon() * T(8));
+        EXPECT_LE(largest_magnitude(c(c.knots()[j]) - g.points[j]), T(4) * std::numeric_limits<T>::epsilon() * T(8));
       std::vector<T> buf(c.sample_count(7) * N);
       EXPECT_EQ(c.sample(7, buf.data(), buf.size()), status::ok);
       for (std::size_t r = 0; r < c.size(); ++r) EXPECT_GE(c.max_chord_deviation(r).distance, T(0));
