@@ -27,18 +27,20 @@ inline constexpr const char* to_string(knot_rule k) noexcept {
 // s_j = ||D_{j+1,j}||^beta (eq. 7). Returns bad_parameter when the interval overflows, or
 // underflows to zero although the points differ (a curve would then jump); h == 0 for coincident
 // points with beta > 0 means "skipped segment" (docs/math.md, ERRATA E).
+// len^beta of a length len >= 0 (eq. 7), exact for beta 0 (the uniform parameterisation, paper
+// sect. 3), 1/2 and 1.
+template <class T>
+inline T length_power(T len, T beta) noexcept {
+  if (beta == T(0)) return T(1);
+  if (beta == T(1)) return len;
+  if (beta == T(0.5)) return std::sqrt(len);
+  return std::pow(len, beta);
+}
+
 template <class T, int N>
 inline status power_interval(const point<T, N>& d, T beta, T& h) noexcept {
   const T len = norm(d);
-  if (beta == T(0)) {
-    h = T(1);  // beta = 0: the uniform parameterisation (paper sect. 3)
-  } else if (beta == T(1)) {
-    h = len;
-  } else if (beta == T(0.5)) {
-    h = std::sqrt(len);
-  } else {
-    h = std::pow(len, beta);
-  }
+  h = length_power(len, beta);
   if (!std::isfinite(h)) return status::bad_parameter;
   // a positive length whose interval is zero or subnormal: 1/h would overflow
   if (len > 0 && !(h >= std::numeric_limits<T>::min())) return status::bad_parameter;

@@ -123,15 +123,21 @@ THREEPOINT_COLD T knot_length_scaled(const point<T, N>& from, const point<T, N>&
   power_interval(to - from, beta, h);
   return h;
 }
+// x2^(beta/2) for a squared length x2 >= 0: length_power (knot_rules.hpp) of sqrt(x2), with no more
+// roots than needed (beta = 0.5 is sqrt(sqrt(x2)), one instruction per root).
+template <class T>
+inline T square_power(T x2, T beta) noexcept {
+  if (beta == T(0.5)) return sqrt_nonnegative(sqrt_nonnegative(x2));
+  if (beta == T(1)) return sqrt_nonnegative(x2);
+  if (beta == T(0)) return T(1);
+  return std::pow(x2, beta / T(2));
+}
 template <class T, int N>
 inline T knot_length(const point<T, N>& from, const point<T, N>& to, T beta) noexcept {
   const point<T, N> d = to - from;
   const T dd = dot(d, d);
   if (!normal_positive(dd)) return knot_length_scaled(from, to, beta);
-  if (beta == T(0.5)) return sqrt_nonnegative(sqrt_nonnegative(dd));
-  if (beta == T(1)) return sqrt_nonnegative(dd);
-  if (beta == T(0)) return T(1);
-  return std::pow(dd, beta / T(2));
+  return square_power(dd, beta);
 }
 }  // namespace detail
 
@@ -148,14 +154,6 @@ point<T, N> three_point_at(const point<T, N>& pm, const point<T, N>& p0, const p
 }
 
 namespace detail {
-// x^beta for x >= 0, with the exponents the fast paths take as roots.
-template <class T>
-T power_of(T x, T beta) noexcept {
-  if (beta == T(0.5)) return sqrt_nonnegative(x);
-  if (beta == T(1)) return x;
-  if (beta == T(0)) return T(1);
-  return std::pow(x, beta);
-}
 // s_r / s_{r-1} = (|D_{r+1,r}| / |D_{r,r-1}|)^beta from the scaled norms, for chords whose squared
 // length is not a normal number: a ratio of lengths before the power, so that no |D|^beta
 // overflows (beta > 1 and long chords).
@@ -163,7 +161,7 @@ template <class T, int N>
 THREEPOINT_COLD T knot_ratio_scaled(const point<T, N>& pm, const point<T, N>& p0, const point<T, N>& p1,
                                     T beta) noexcept {
   const T n0 = norm(p0 - pm), n1 = norm(p1 - p0);
-  return n0 > 0 ? power_of(n1 / n0, beta) : T(0);
+  return n0 > 0 ? length_power(n1 / n0, beta) : T(0);
 }
 }  // namespace detail
 
@@ -180,10 +178,7 @@ inline point<T, N> three_point_recursive_at(const point<T, N>& pm, const point<T
   constexpr T band = detail::square_band<T>();
   T k;
   if (detail::all_within(band, T(1) / band, dd0, dd1)) {
-    const T ratio = dd1 / dd0;
-    k = beta == T(0.5)   ? detail::sqrt_nonnegative(detail::sqrt_nonnegative(ratio))
-        : beta == T(1) ? detail::sqrt_nonnegative(ratio)
-                       : std::pow(ratio, beta / T(2));
+    k = detail::square_power(dd1 / dd0, beta);
   } else {
     k = detail::knot_ratio_scaled(pm, p0, p1, beta);
   }
@@ -254,8 +249,8 @@ THREEPOINT_COLD point<T, N> catmull_rom_recursive_relative(const point<T, N>& pm
   const T top = std::max(n0, std::max(n1, n2));
   if (!(top > 0) || !std::isfinite(top)) return p0;  // every point coincides (or a chord is not finite)
   const T unit = std::ldexp(T(1), -std::ilogb(top));
-  return catmull_rom_recursive_from_lengths(pm, p0, p1, p2, w, power_of(n0 * unit, beta), power_of(n1 * unit, beta),
-                                            power_of(n2 * unit, beta));
+  return catmull_rom_recursive_from_lengths(pm, p0, p1, p2, w, length_power(n0 * unit, beta),
+                                            length_power(n1 * unit, beta), length_power(n2 * unit, beta));
 }
 // Recursive CR from its three knot intervals s = |D|^beta (eq. 7), from the scaled norms. At
 // beta = 0.5 this takes six roots and four divisions, where catmull_rom_recursive_at's knot ratios

@@ -33,20 +33,21 @@ export class PowerInterval implements Interval {
 }
 const power = new PowerInterval(), len = new NumberOut();
 export function powerIntervalOf(d: PointLike, dim: number, iv: PowerInterval): Status {
-  const l = normTo(d, dim, len).value, beta = iv.beta;
-  if (beta === 0) {
-    iv.h = 1; // beta = 0: the uniform parameterisation (paper sect. 3)
-  } else if (beta === 1) {
-    iv.h = l;
-  } else if (beta === 0.5) {
-    iv.h = Math.sqrt(l);
-  } else {
-    iv.h = Math.pow(l, beta);
-  }
+  const l = normTo(d, dim, len).value;
+  iv.h = lengthPower(l, iv.beta);
   if (!Number.isFinite(iv.h)) return Status.badParameter;
   // a positive length whose interval is zero or subnormal: 1/h would overflow
   if (l > 0 && !(iv.h >= MIN_NORMAL)) return Status.badParameter;
   return Status.ok;
+}
+
+// len^beta of a length len >= 0 (eq. 7), exact for beta 0 (the uniform parameterisation, paper
+// sect. 3), 1/2 and 1 (knot_rules.hpp length_power).
+export function lengthPower(l: number, beta: number): number {
+  if (beta === 0) return 1;
+  if (beta === 1) return l;
+  if (beta === 0.5) return Math.sqrt(l);
+  return Math.pow(l, beta);
 }
 
 // h_j = t_{j+1} - t_j (ERRATA D). Times must be finite and increase strictly.

@@ -6,7 +6,7 @@
 // tangent (the limit for beta < 1, ERRATA E); for CR, a coincident neighbour is replaced by the
 // segment's own chord (the `extend` rule at that side).
 // Every function writes into `out` and, after the first call for a dimension, allocates nothing.
-import { powerInterval, type Interval } from './knotRules.js';
+import { lengthPower, powerInterval, type Interval } from './knotRules.js';
 import { DBL_MIN, dot, norm, type Point, type PointLike } from './point.js';
 import { InvalidInput, Status } from './status.js';
 
@@ -57,18 +57,15 @@ function knotLength(d: PointLike, dim: number, beta: number, iv: Interval): numb
     powerInterval(d, dim, beta, iv);
     return iv.h;
   }
-  if (beta === 0.5) return Math.sqrt(Math.sqrt(dd));
-  if (beta === 1) return Math.sqrt(dd);
-  if (beta === 0) return 1;
-  return Math.pow(dd, beta / 2);
+  return squarePower(dd, beta);
 }
-
-// x^beta for x >= 0, with the exponents the fast paths take as roots (oneshot.hpp power_of).
-function powerOf(x: number, beta: number): number {
-  if (beta === 0.5) return Math.sqrt(x);
-  if (beta === 1) return x;
+// x2^(beta/2) for a squared length x2 >= 0: lengthPower of sqrt(x2), with no more roots than needed
+// (oneshot.hpp square_power).
+function squarePower(x2: number, beta: number): number {
+  if (beta === 0.5) return Math.sqrt(Math.sqrt(x2));
+  if (beta === 1) return Math.sqrt(x2);
   if (beta === 0) return 1;
-  return Math.pow(x, beta);
+  return Math.pow(x2, beta / 2);
 }
 
 // The dimension, p0's: every other point and `out` must have as many coordinates (InvalidInput,
@@ -113,12 +110,12 @@ export function threePointRecursiveAt(pm: PointLike, p0: PointLike, p1: PointLik
   // (chords tiny, huge, or of very different lengths) take the scaled norms
   if (dd0 >= SQUARE_BAND && dd1 >= SQUARE_BAND && dd0 <= 1 / SQUARE_BAND && dd1 <= 1 / SQUARE_BAND) {
     const ratio = dd1 / dd0;
-    k = beta === 0.5 ? Math.sqrt(Math.sqrt(ratio)) : beta === 1 ? Math.sqrt(ratio) : Math.pow(ratio, beta / 2);
+    k = squarePower(ratio, beta);
   } else {
     // (|D_{r+1,r}| / |D_{r,r-1}|)^beta from the scaled norms: a ratio of lengths before the power, so
     // that no |D|^beta overflows (beta > 1 and long chords); oneshot.hpp knot_ratio_scaled
     const n0 = norm(s.d0, N), n1 = norm(s.d, N);
-    k = n0 > 0 ? powerOf(n1 / n0, beta) : 0;
+    k = n0 > 0 ? lengthPower(n1 / n0, beta) : 0;
   }
   // ERRATA D: F = P_r + k a(w) D_{r,r-1} + (2w^2 - w^3) D_{r+1,r}, two difference vectors. The terms
   // without k first, in the order of oneshot.hpp
@@ -170,7 +167,7 @@ function catmullRomRecursiveRelative(p0: PointLike, s: Scratch, N: number, w: nu
     return out;
   }
   const unit = 2 ** -Math.floor(Math.log2(top));
-  return catmullRomFromLengths(p0, s, N, w, powerOf(n0 * unit, beta), powerOf(n1 * unit, beta), powerOf(n2 * unit, beta), out);
+  return catmullRomFromLengths(p0, s, N, w, lengthPower(n0 * unit, beta), lengthPower(n1 * unit, beta), lengthPower(n2 * unit, beta), out);
 }
 // From the three knot lengths s (any common scale: eq. (9)'s weights are of degree 0 in s).
 function catmullRomFromLengths(p0: PointLike, s: Scratch, N: number, w: number, s0: number, s1: number, s2: number,
